@@ -68,25 +68,30 @@ TEST(DynamicsAtRest, TheSteadyAttitudeDoesNotDrift) {
   TimeStepper stepper(forces, tc.dynamics, init);
   stepper.initialise();
   const auto t0 = std::chrono::steady_clock::now();
-  double worst_z = 0, worst_pitch = 0, worst_x = 0;
+  double worst_z = 0, worst_pitch = 0, worst_x = 0, worst_x_half = 0;
   const int steps = 10000;
   for (int n = 0; n < steps; ++n) {
     ASSERT_TRUE(stepper.advance()) << stepper.failure();
     worst_z = std::max(worst_z, std::abs(stepper.state().q[0] - q0[0]));
     worst_x = std::max(worst_x, std::abs(stepper.state().q[3] - q0[3]));
     worst_pitch = std::max(worst_pitch, std::abs(stepper.state().q[1] - q0[1]));
+    if (n + 1 == steps / 2) worst_x_half = worst_x;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%d steps in %.2f s (%.2f ms/step), %ld coupling, %ld Reynolds iterations; drift z %.3g m pitch %.3g rad\n",
               steps, wall, 1e3 * wall / steps, stepper.state().coupling_iterations,
               stepper.state().reynolds_iterations, worst_z, worst_pitch);
-  std::printf("drift x %.3g m\n", worst_x);
+  std::printf("drift x %.3g m (%.3g m in the first half)\n", worst_x, worst_x_half);
   // Bounds over 10,000 steps (1 ms): the coupling iteration stops at a force error of
   // 1e-4 x preload, i.e. a pitch moment of ~1e-9 N m against a pitch stiffness of
-  // ~0.02 N m/rad: drifts at that level are the tolerance, not a drift of the scheme.
+  // ~0.02 N m/rad, and an x force of 1.5e-6 N against k_x = 1316 N/m (1.1e-9 m):
+  // offsets at that level are the tolerance, not a drift of the scheme. Measured
+  // (linearised first trial, one force evaluation per step): z 6.1e-13 m, pitch
+  // 2.6e-9 rad, x 4.8e-11 m, reached in the first half and not growing after.
   EXPECT_LT(worst_z, 1e-11);
   EXPECT_LT(worst_pitch, 1e-7);
-  EXPECT_LT(worst_x, 1e-11);
+  EXPECT_LT(worst_x, 2e-10);
+  EXPECT_LE(worst_x, 1.2 * worst_x_half + 1e-13);  // no growth in the second half
 }
 
 }  // namespace

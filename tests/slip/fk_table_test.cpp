@@ -185,3 +185,42 @@ TEST(FkTable, ConstructionIsCheap) {
 }
 
 }  // namespace
+
+namespace {
+
+// The field pass (vectorised log and exp) against the one-value eval (libm's): the
+// same across the table and its continuations, and the same special values. In the
+// table a few ulp of ln D (|ln D| up to 18) move Qbar by |dz/ds| times as much:
+// measured 6.2e-15 relative.
+TEST(FkTable, FieldPassAgreesWithEvalEverywhere) {
+  std::vector<double> D;
+  for (double lg = -10; lg <= 5; lg += 0.00137) D.push_back(std::pow(10.0, lg));
+  for (double v : {0.0, -0.0, -1.0, FkTable::kDMin, FkTable::kDMax, std::nextafter(FkTable::kDMax, 0.0),
+                   std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    D.push_back(v);
+  std::vector<double> q(D.size()), dq(D.size()), q_only(D.size());
+  table().eval_field(D, q, dq);
+  table().eval_field(D, q_only, {});
+  double worst = 0, worst_d = 0;
+  for (std::size_t k = 0; k < D.size(); ++k) {
+    const Eval e = at(D[k]);
+    if (std::isnan(e.q)) {
+      EXPECT_TRUE(std::isnan(q_only[k])) << D[k];
+      EXPECT_TRUE(std::isnan(q[k])) << D[k];
+      continue;
+    }
+    if (std::isinf(e.q) || e.q == 0) {
+      EXPECT_EQ(q[k], e.q) << D[k];
+      EXPECT_EQ(dq[k], e.dq) << D[k];
+      continue;
+    }
+    EXPECT_EQ(q_only[k], q[k]) << D[k];
+    worst = std::max(worst, std::fabs(q[k] / e.q - 1));
+    if (e.dq != 0) worst_d = std::max(worst_d, std::fabs(dq[k] / e.dq - 1));
+  }
+  RecordProperty("max_rel_difference", std::to_string(worst));
+  EXPECT_LT(worst, 2e-14);
+  EXPECT_LT(worst_d, 2e-14);
+}
+
+}  // namespace

@@ -21,6 +21,13 @@ ParamList DynamicsOptions::params() {
          "generalized force changes by less than this times the preload (moments: preload x slider length).")
       .positive()
       .max(1e-1);
+  p.real("film_tolerance", 1e-6, "1",
+         "Newton tolerance of the time-dependent Reynolds solves within a step (the scaled residual "
+         "of [solver] tolerance, which the steady solves keep). At 1e-6 the film's load error is "
+         "below 1e-6 of p_a times the slider area, about 1 % of force_tolerance at the femto sliders' "
+         "preloads: the force iteration cannot see it (docs/physics/dynamics.md).")
+      .positive()
+      .max(1e-3);
   p.integer("max_coupling_iterations", 8, "Coupling iterations per step; more cut the step.").min(2);
   p.integer("max_step_cuts", 6, "Halvings of a struggling step before the run stops as diverging.").min(0).max(20);
   p.integer("grow_after_steps", 8, "Easy sub-steps after which a cut step is doubled back.").min(1);
@@ -60,6 +67,7 @@ DynamicsOptions DynamicsOptions::from(const Params& p) {
   o.beta = p.real("newmark_beta");
   o.gamma = p.real("newmark_gamma");
   o.force_tolerance = p.real("force_tolerance");
+  o.film_tolerance = p.real("film_tolerance");
   o.max_coupling_iterations = int(p.integer("max_coupling_iterations"));
   o.max_step_cuts = int(p.integer("max_step_cuts"));
   o.grow_after_steps = int(p.integer("grow_after_steps"));

@@ -9,7 +9,7 @@ namespace hdisim {
 
 namespace {
 
-constexpr std::int64_t kFormatVersion = 1;
+constexpr std::int64_t kFormatVersion = 2;  // 2: state/iteration_stiffness (the predictor)
 
 std::vector<double> vec(const Vec6& v) { return {v.begin(), v.end()}; }
 
@@ -49,6 +49,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
   w.write("state/a_previous", vec(s.a_previous), "m/s^2, rad/s^2, rad/s^2, m/s^2, m/s^2, rad/s^2");
   w.write("state/reference", vec(cp.reference), "m, rad, rad, m, m, rad");
   w.write("state/iteration_matrix", std::vector<double>(s.iteration_matrix.begin(), s.iteration_matrix.end()), 6, 6);
+  w.write("state/iteration_stiffness", std::vector<double>(s.iteration_stiffness.begin(), s.iteration_stiffness.end()),
+          6, 6);
   w.write("start/initial_attitude", attitude(cp.initial_attitude), "m, rad, rad");
   w.write("start/steady_attitude", attitude(cp.steady_attitude), "m, rad, rad");
   w.attribute("state", "extrapolate", std::int64_t(s.extrapolate));
@@ -104,6 +106,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& 
   const io::Matrix m = r.read_matrix("state/iteration_matrix");
   if (m.rows != 6 || m.cols != 6) throw std::runtime_error(file.string() + ": error: state/iteration_matrix is not 6 x 6");
   std::copy(m.values.begin(), m.values.end(), s.iteration_matrix.begin());
+  const io::Matrix k = r.read_matrix("state/iteration_stiffness");
+  if (k.rows != 6 || k.cols != 6)
+    throw std::runtime_error(file.string() + ": error: state/iteration_stiffness is not 6 x 6");
+  std::copy(k.values.begin(), k.values.end(), s.iteration_stiffness.begin());
   cp.initial_attitude = attitude(r.read("start/initial_attitude"), file, "start/initial_attitude");
   cp.steady_attitude = attitude(r.read("start/steady_attitude"), file, "start/steady_attitude");
   s.extrapolate = r.integer_attribute("state", "extrapolate") != 0;

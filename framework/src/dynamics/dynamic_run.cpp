@@ -97,6 +97,7 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
   constexpr long kRestartStride = 100;
   auto restart_point = [&] {
     if (c.solver) c.solver->forget_warm_state();
+    forces->forget_history();
   };
   if (!setup.resume) save();  // a checkpoint from the start: an early interrupt resumes too
   restart_point();

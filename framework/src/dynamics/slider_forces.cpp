@@ -63,12 +63,14 @@ void SliderForces::settle(double t_s, const Vec6& q) {
   c_.solver->solve_into(film_, a, have_film_ ? std::span<const double>(film_.pressure_Pa) : std::span<const double>(),
                         z, nullptr);
   have_film_ = true;
+  have_previous_ = false;
 }
 
 void SliderForces::restore_film(std::span<const double> p, std::span<const double> ph) {
   film_.pressure_Pa.assign(p.begin(), p.end());
   film_.ph_Pa_m.assign(ph.begin(), ph.end());
   have_film_ = true;
+  have_previous_ = false;
 }
 
 Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, ForceRecord& rec) {
@@ -84,11 +86,24 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
   rec.reynolds_iterations = 0;
   air_solved_ = false;
   if (o_.air_bearing) {
-    // Warm start: the last evaluation of this step when there is one, else the film.
+    // Warm start: the last evaluation of this step when there is one, else the film
+    // extrapolated along its last change (a residual of O(dt^2) instead of O(dt):
+    // one Newton step to the film tolerance instead of two), kept at least half the
+    // last pressure.
     const bool warm_trial = trial_.pressure_Pa.size() == g.size() && trial_.converged;
-    const Transient tr{dt, film_.ph_Pa_m};
-    if (warm_trial) c_.solver->solve_into(trial_, a, trial_.pressure_Pa, z, &tr);
-    else c_.solver->solve_into(trial_, a, film_.pressure_Pa, z, &tr);
+    const Transient tr{dt, film_.ph_Pa_m, o_.film_tolerance};
+    trial_dt_s_ = dt;
+    if (warm_trial) {
+      c_.solver->solve_into(trial_, a, trial_.pressure_Pa, z, &tr);
+    } else if (have_previous_) {
+      const std::vector<double>& p = film_.pressure_Pa;
+      const double w = dt / film_dt_s_;
+      start_p_.resize(p.size());
+      for (std::size_t k = 0; k < p.size(); ++k) start_p_[k] = std::max(p[k] + w * (p[k] - previous_p_[k]), 0.5 * p[k]);
+      c_.solver->solve_into(trial_, a, start_p_, z, &tr);
+    } else {
+      c_.solver->solve_into(trial_, a, film_.pressure_Pa, z, &tr);
+    }
     air_solved_ = true;
     const BearingLoads& b = trial_.loads;
     rec.air = PlaneLoad{b.shear_fx_N, b.shear_fy_N, b.load_N, b.mx_N_m, b.my_N_m, b.shear_mz_N_m};
@@ -196,7 +211,12 @@ std::array<double, 3> SliderForces::static_in_plane(double t, const Vec6& q) {
 }
 
 void SliderForces::accept() {
-  if (air_solved_) std::swap(film_, trial_);
+  if (air_solved_) {
+    previous_p_.assign(film_.pressure_Pa.begin(), film_.pressure_Pa.end());
+    film_dt_s_ = trial_dt_s_;
+    have_previous_ = true;
+    std::swap(film_, trial_);
+  }
   trial_.converged = false;  // the next step warm-starts from the film
 }
 

@@ -67,6 +67,8 @@ void TimeStepper::refresh_iteration_matrix(double h) {
   const auto Kv = f_.vertical_stiffness();
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) K[r][c] += Kv[r][c];
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) s_.iteration_stiffness[6 * r + c] = K[r][c];
   Eigen::Matrix<double, 6, 6> S;
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c)
@@ -78,12 +80,34 @@ void TimeStepper::refresh_iteration_matrix(double h) {
   s_.refresh = false;
 }
 
+Vec6 TimeStepper::predict(double h) const {
+  // The first trial of a sub-step: one chord step of the equations of motion linearised
+  // about the current state with the iteration matrix's stiffness and the suspension's
+  // damping, M a + C (v(a) - v_n) + K (q(a) - q_n) = M a_n (the current state is in
+  // balance), i.e. S (a - a_n) = -K (h v_n + h^2 a_n / 2) - C h a_n. Out of contact
+  // it takes a sub-step with one force evaluation about three times in four where the
+  // extrapolation 2 a_n - a_(n-1) took two about every second step: the fast
+  // air-bearing modes (omega h ~ 0.3) are what it misses (docs/physics/dynamics.md,
+  // "Coupling iteration"). Without a matrix for this h, the extrapolation.
+  Vec6 a = s_.a;
+  if (s_.iteration_h_s == h) {
+    Vec6 rhs{};
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c)
+        rhs[r] -= s_.iteration_stiffness[6 * r + c] * (h * s_.v[c] + 0.5 * h * h * s_.a[c]) + C_[r][c] * h * s_.a[c];
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < 6; ++c) a[r] += s_.iteration_matrix[6 * r + c] * rhs[c];
+  } else if (s_.extrapolate) {
+    for (int k = 0; k < 6; ++k) a[k] = 2 * s_.a[k] - s_.a_previous[k];
+  }
+  return a;
+}
+
 bool TimeStepper::substep(double h, std::string& why) {
   const double b = o_.beta, g = o_.gamma;
   const double t1 = s_.t_s + h;
-  Vec6 a = s_.a;
-  if (s_.extrapolate)
-    for (int k = 0; k < 6; ++k) a[k] = 2 * s_.a[k] - s_.a_previous[k];
+  const Vec6 a0 = predict(h);
+  Vec6 a = a0;
   Vec6 q, v, F;
   for (int it = 0; it < o_.max_coupling_iterations; ++it) {
     for (int k = 0; k < 6; ++k) {

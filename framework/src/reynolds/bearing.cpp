@@ -228,11 +228,13 @@ struct BearingSolver::Impl {
     for (auto& v : dP) v.assign(stages.back().level->unknowns(), 0.0);
   }
 
-  NewtonOptions newton_options(bool finest) const {
+  double tolerance_of(const Transient* tr) const { return tr && tr->tolerance > 0 ? tr->tolerance : opt.tolerance; }
+
+  NewtonOptions newton_options(bool finest, double tolerance) const {
     NewtonOptions n;
     // A coarse level only feeds an interpolated guess whose residual on the next grid
     // is O(1) at the steps whatever the coarse accuracy: stop it early.
-    n.tolerance = finest ? opt.tolerance : std::max(opt.tolerance, 1e-3);
+    n.tolerance = finest ? tolerance : std::max(tolerance, 1e-3);
     n.max_iterations = opt.max_iterations;
     n.verbose = opt.verbose;
     n.reuse_preconditioner = opt.reuse_preconditioner;
@@ -298,10 +300,10 @@ struct BearingSolver::Impl {
     }
   }
 
-  NewtonResult run(Stage& s, bool finest, const char* what, SolveTiming& t) {
+  NewtonResult run(Stage& s, bool finest, double tolerance, const char* what, SolveTiming& t) {
     char label[64];
     std::snprintf(label, sizeof label, "%s %zux%zu", what, s.level->nx(), s.level->ny());
-    const NewtonResult r = newton(*s.level, *slip, *s.linear, s.direct, s.P, *s.work, newton_options(finest), label);
+    const NewtonResult r = newton(*s.level, *slip, *s.linear, s.direct, s.P, *s.work, newton_options(finest, tolerance), label);
     t.evaluate_s += s.work->evaluate_s;
     t.linear_setup_s += s.work->setup_s;
     t.linear_solve_s += s.work->solve_s;
@@ -321,6 +323,8 @@ struct BearingSolver::Impl {
                                   std::to_string(n) + " nodes");
     if (tr) {
       if (!(tr->dt_s > 0)) throw std::invalid_argument("Reynolds: Transient::dt_s must be > 0");
+      if (!(tr->tolerance >= 0) || tr->tolerance > 1e-2)
+        throw std::invalid_argument("Reynolds: Transient::tolerance must be in [0, 1e-2]");
       if (tr->ph_previous.size() != n)
         throw std::invalid_argument("Reynolds: Transient::ph_previous has " + std::to_string(tr->ph_previous.size()) +
                                     " values, the grid has " + std::to_string(n) + " nodes");
@@ -343,22 +347,23 @@ struct BearingSolver::Impl {
       for (std::size_t i = 0; i < grid.nx(); ++i) fine.P[grid.index(i, 0)] = fine.P[grid.index(i, grid.ny() - 1)] = 1;
       for (std::size_t j = 0; j < grid.ny(); ++j) fine.P[grid.index(0, j)] = fine.P[grid.index(grid.nx() - 1, j)] = 1;
     }
+    const double tol = tolerance_of(tr);
     NewtonResult r;
-    if (warm) r = run(fine, true, "warm", out.timing);
+    if (warm) r = run(fine, true, tol, "warm", out.timing);
     if (!warm || !r.converged) {
       // Cold start (or a warm start that failed): sequence from the coarsest grid.
       for (std::size_t l = 0; l + 1 < stages.size(); ++l) {
         Stage& s = stages[l];
         prepare(s, a, z, tr, true);
         if (l == 0) std::fill(s.P.begin(), s.P.end(), 1.0);
-        const NewtonResult rc = run(s, false, "sequence", out.timing);
+        const NewtonResult rc = run(s, false, tol, "sequence", out.timing);
         out.sequence_iterations.push_back(rc.iterations);
         if (!rc.finite) std::fill(s.P.begin(), s.P.end(), 1.0);
         prolong(s, stages[l + 1]);
       }
       if (stages.size() == 1) std::fill(fine.P.begin(), fine.P.end(), 1.0);
       if (warm) prepare(fine, a, z, tr, true);
-      r = run(fine, true, "fine", out.timing);
+      r = run(fine, true, tol, "fine", out.timing);
     }
     const std::vector<double>& hist = fine.work->history;
     out.residual_history.assign(hist.begin(), hist.end());
@@ -378,7 +383,7 @@ struct BearingSolver::Impl {
       char buf[160];
       std::snprintf(buf, sizeof buf,
                     "Reynolds solve did not converge in %d Newton iterations: residual %.3g > tolerance %.3g",
-                    r.iterations, r.residual, opt.tolerance);
+                    r.iterations, r.residual, tol);
       throw ConvergenceError(std::string(buf) + " (history: " + history_text(hist) + ")", hist);
     }
     const auto t_out = std::chrono::steady_clock::now();

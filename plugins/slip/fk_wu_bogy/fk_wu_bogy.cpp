@@ -52,11 +52,14 @@ class FkWuBogySlip final : public hdisim::SlipModel {
     if (h_m.size() != D.size())
       throw std::invalid_argument("fk_wu_bogy: flow_factor needs the spacing h_m at every D");
     const bool want_d = !dqdD.empty();
+    // Fukui-Kaneko everywhere (the table's vectorised field pass), then the faces
+    // below the cut-off.
+    table_.eval_field(D, qbar, dqdD);
     for (std::size_t k = 0; k < D.size(); ++k) {
       double q, dq;
       const double h = h_m[k];
       if (h >= hi_) {
-        table_.eval(D[k], q, dq);
+        continue;
       } else if (h < lo_) {
         kWuBogySecond(D[k], q, dq);
       } else {

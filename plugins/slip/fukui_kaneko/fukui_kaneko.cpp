@@ -40,11 +40,6 @@ struct Fit1990Law {
   }
 };
 
-struct ExactLaw {
-  const FkTable* table;
-  void operator()(double D, double& qbar, double& dqbar_dD) const noexcept { table->eval(D, qbar, dqbar_dD); }
-};
-
 class FukuiKanekoSlip final : public hdisim::SlipModel {
  public:
   explicit FukuiKanekoSlip(const hdisim::Params& p)
@@ -69,8 +64,10 @@ class FukuiKanekoSlip final : public hdisim::SlipModel {
                    std::span<double> dqdD) const override {
     if (fit1990_)
       hdisim::slip::apply_law(fit_law_, D, qbar, dqdD);
-    else
-      hdisim::slip::apply_law(ExactLaw{&table_}, D, qbar, dqdD);
+    else {
+      hdisim::slip::check_spans(D, qbar, dqdD);
+      table_.eval_field(D, qbar, dqdD);
+    }
   }
 
  private:

@@ -47,6 +47,9 @@ class SliderForces {
   // The accepted film and the contact model's warm start, for checkpoints.
   const BearingSolution& film() const { return film_; }
   void restore_film(std::span<const double> pressure_Pa, std::span<const double> ph_Pa_m);
+  // The next step's film solve starts from the last film, not from the pressure
+  // extrapolated through the last two (a restart point: a resumed run has only one).
+  void forget_history() { have_previous_ = false; }
 
   // d(generalized force)/d(q) of the vertical block (z, pitch, roll) at the last
   // evaluation: the air bearing's sensitivity (with the squeeze term of that step)
@@ -80,6 +83,11 @@ class SliderForces {
   std::vector<double> z_disk_, spacing_;
   BearingSolution film_, trial_;  // accepted and last evaluated
   bool have_film_ = false;
+  // The film accepted before film_ and the intervals to it and to film_, for the
+  // extrapolated start of the next step's first solve.
+  std::vector<double> previous_p_, start_p_;
+  double film_dt_s_ = 0, trial_dt_s_ = 0;
+  bool have_previous_ = false;
   std::size_t tec_node_ = 0;
   bool air_solved_ = false;
 };

@@ -28,6 +28,7 @@ struct StepperState {
   // sub-step h it was built for, and whether the next iteration rebuilds it: restart
   // data, so that a resumed run iterates exactly as an uninterrupted one.
   std::array<double, 36> iteration_matrix{};
+  std::array<double, 36> iteration_stiffness{};  // the K in it (suspension + film + surface), the predictor's
   double iteration_h_s = -1;
   bool refresh = true;
 };
@@ -54,6 +55,7 @@ class TimeStepper {
 
  private:
   bool substep(double h, std::string& why);
+  Vec6 predict(double h) const;
   void refresh_iteration_matrix(double h);
 
   SliderForces& f_;

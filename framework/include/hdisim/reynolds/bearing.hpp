@@ -52,6 +52,9 @@ struct Transient {
   double dt_s = 0;                        // > 0
   std::span<const double> ph_previous;    // p*h at the previous step, per node (Pa m):
                                           // pass the previous BearingSolution::ph_Pa_m
+  double tolerance = 0;                   // > 0: this solve's Newton tolerance instead of
+                                          // [solver] tolerance (a time step's film needs
+                                          // only what its force iteration resolves)
 };
 
 // Integrated loads of one solution. Moments are first moments about the slider

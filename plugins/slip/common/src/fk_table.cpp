@@ -1,5 +1,8 @@
 #include "slip_common/fk_table.hpp"
 
+#include <algorithm>
+
+#include "slip_common/fast_exp_log.hpp"
 #include "slip_common/fk_exact.hpp"
 
 namespace hdisim::slip {
@@ -49,6 +52,44 @@ FkTable::FkTable() {
   for (int i = 0; i < n_cells_; ++i) {
     const double dz = z[i + 1] - z[i], m0 = h * m[i], m1 = h * m[i + 1];
     cells_[i] = {z[i], m0, 3 * dz - 2 * m0 - m1, m0 + m1 - 2 * dz};
+  }
+}
+
+void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std::span<double> dqbar_dD) const noexcept {
+  // In chunks, so that the passes' scratch stays on the stack and in L1 (and the
+  // function stays reentrant: the solver calls it from several threads).
+  constexpr std::size_t kChunk = 256;
+  double s[kChunk], z[kChunk], dz[kChunk];
+  const bool want_d = !dqbar_dD.empty();
+  for (std::size_t k0 = 0; k0 < D.size(); k0 += kChunk) {
+    const std::size_t n = std::min(kChunk, D.size() - k0);
+    const double* d = D.data() + k0;
+    double* q = qbar.data() + k0;
+    for (std::size_t k = 0; k < n; ++k) s[k] = fast_log(d[k]);  // vectorised; garbage outside the table, unused
+    std::size_t outside = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool in = d[k] >= d_lo_ && d[k] < d_hi_;
+      outside += !in;
+      const double x = in ? (s[k] - s_lo_) * inv_h_ : 0.0;
+      const int i = std::clamp(static_cast<int>(x), 0, n_cells_ - 1);
+      const double t = x - i;
+      const Cell& c = cells_[static_cast<std::size_t>(i)];
+      z[k] = c.a0 + t * (c.a1 + t * (c.a2 + t * c.a3));
+      dz[k] = (c.a1 + t * (2 * c.a2 + 3 * t * c.a3)) * inv_h_;
+    }
+    for (std::size_t k = 0; k < n; ++k) q[k] = fast_exp(z[k]);  // vectorised
+    if (want_d) {
+      double* dq = dqbar_dD.data() + k0;
+      for (std::size_t k = 0; k < n; ++k) dq[k] = q[k] * dz[k] / d[k];
+    }
+    if (outside > 0)
+      for (std::size_t k = 0; k < n; ++k)
+        if (!(d[k] >= d_lo_ && d[k] < d_hi_)) {
+          double qq, dd;
+          eval(d[k], qq, dd);
+          q[k] = qq;
+          if (want_d) dqbar_dD[k0 + k] = dd;
+        }
   }
 }
 

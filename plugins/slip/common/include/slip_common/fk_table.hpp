@@ -1,6 +1,6 @@
 // The Fukui-Kaneko flow factor Qbar(D) = 6 Q_p(D)/D from a table of the exact solution
 // built once (fk_exact.hpp), for the Reynolds solver's hot path: one log, one table
-// cell found by direct index, one cubic, one exp per evaluation.
+// cell found by direct index, one cubic, one exp per evaluation (eval_field: vectorised, fast_exp_log.hpp).
 //
 // Interpolated quantity: z = ln Qbar against s = ln D on a uniform grid, by cubic
 // Hermite pieces with the exact node derivatives dz/ds. z is smooth and nearly linear
@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace hdisim::slip {
@@ -54,6 +55,11 @@ class FkTable {
       qbar = dqbar_dD = D;
     }
   }
+
+  // eval over a field (dqbar_dD may be empty): the same values as eval to a few ulp,
+  // with the log and exp passes vectorised (the solver's hot path: one call per
+  // residual evaluation).
+  void eval_field(std::span<const double> D, std::span<double> qbar, std::span<double> dqbar_dD) const noexcept;
 
   // Q_p = D Qbar/6 from the same interpolant.
   double qp(double D) const noexcept {
