@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -178,6 +179,8 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
   std::optional<std::array<double, 2>> last_shear;
   std::optional<Eigen::Vector3d> last_q;
   int stalled = 0, driven_down = 0;
+  // Merit at each iteration, for the local-minimum test below.
+  std::vector<double> merits;
   double mu = 0;  // Levenberg-Marquardt damping (0: Newton)
   int last_watchdog = -1000;
   double best_upward_N = -INFINITY, best_upward_hmin = 0;
@@ -247,6 +250,35 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     const Eigen::Vector3d Dq(1.0, L, half_b);
     const Eigen::Matrix3d Js = Eigen::Vector3d(1 / fs, 1 / ms, 1 / ms).asDiagonal() * J * Dq.cwiseInverse().asDiagonal();
     const Eigen::Vector3d rs(cur.scaled[0], cur.scaled[1], cur.scaled[2]);
+    merits.push_back(cur.merit);
+    // A local minimum of the imbalance that is not an equilibrium: the merit has fallen
+    // by less than 10 % over the last kFlat iterations of Newton and Levenberg-Marquardt
+    // steps with the exact Jacobian. There the imbalance has no root
+    // nearby (docs/physics/loads.md, "When there is no equilibrium"); where the scaled
+    // Jacobian is also nearly singular with the imbalance along its null direction, the
+    // equilibrium branch has a fold (turns back) here.
+    constexpr int kFlat = 10;
+    if (int(merits.size()) > kFlat && cur.merit > 0.9 * merits[merits.size() - 1 - kFlat] &&
+        std::sqrt(cur.merit) > 10 * options.tolerance) {
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Js, Eigen::ComputeFullU);
+      const Eigen::Vector3d sv = svd.singularValues();
+      const double along = std::fabs(svd.matrixU().col(2).dot(rs)) / rs.norm();
+      out.failure = format("no equilibrium: the imbalance has a local minimum at fh = %.4g nm, pitch = %.4g urad, "
+                           "roll = %.4g urad (it fell by less than 10 %% in %.0f iterations of Newton and "
+                           "Levenberg-Marquardt steps with the exact Jacobian)",
+                           cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6, kFlat);
+      out.failure += format("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
+                            cur.scaled[1], cur.scaled[2]);
+      out.failure += format("; the scaled Jacobian's smallest singular value is %.2g of its largest and carries %.0f %% "
+                            "of the imbalance",
+                            sv[2] / sv[0], 100 * along);
+      if (sv[2] < 1e-2 * sv[0] && along > 0.9)
+        out.failure += " -- a fold: the equilibrium branch turns back before it balances the load";
+      out.stiffness = kair;
+      out.surface_stiffness = ksurf;
+      out.history.push_back(rec);
+      break;
+    }
     const Eigen::Matrix3d JtJ = Js.transpose() * Js;
     const Eigen::Vector3d g = Js.transpose() * rs;
     const double mu0 = 1e-3 * std::max(JtJ.diagonal().maxCoeff(), 1e-300);
