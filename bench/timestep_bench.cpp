@@ -1,10 +1,11 @@
-// Air-bearing cost of a dynamic time step, emulated as the six-DOF solver calls it:
+// Air-bearing cost of a dynamic time step, emulated as the six-DOF solver calls it
+// (BM_TimeStep*), and the whole step of the six-DOF stepper (BM_Stepper*, below):
 // per step of dt = 1e-7 s, one solve at the Newmark predictor's attitude warm-started
 // from the previous step's pressure, then force-convergence solves at corrected
 // attitudes (each warm-started from the last solve), all with the squeeze term of the
-// step (Transient{dt, previous step's p h}). The slider oscillates about its steady
-// attitude at 100 kHz with 0.1 nm amplitude in spacing, pitch (0.1 nm over the
-// length) and roll (0.1 nm over the half width), out of phase.
+// step (Transient{dt, previous step's p h}, to [dynamics] film_tolerance). The slider
+// oscillates about its steady attitude at 100 kHz with 0.1 nm amplitude in spacing,
+// pitch (0.1 nm over the length) and roll (0.1 nm over the half width), out of phase.
 //
 // Cases: the micro-trailing-pad slider (configs/femto_mtp.toml, FK / Wu-Bogy slip)
 // and the CML femto sample (HDISIM_CML_SAMPLE_DIR, Fukui-Kaneko), on nx = ny grids.
@@ -33,6 +34,9 @@
 #include "cml_femto_case.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/slider_forces.hpp"
+#include "hdisim/dynamics/time_stepper.hpp"
 #include "hdisim/steady/steady_solver.hpp"
 
 namespace {
@@ -127,7 +131,7 @@ double cpu_now() {
     // Constant-velocity predictor; each correction removes 90% of what is left.
     const Attitude pred{2 * now.fh_m - prev.fh_m, 2 * now.pitch_rad - prev.pitch_rad,
                         2 * now.roll_rad - prev.roll_rad};
-    const Transient tr{kDt, f.ph};
+    const Transient tr{kDt, f.ph, DynamicsOptions{}.film_tolerance};  // as the stepper solves
     if (extrapolate) {
       if (f.p_prev.empty()) f.p_prev = f.p;
       for (std::size_t k = 0; k < f.p.size(); ++k) f.guess[k] = std::max(2 * f.p[k] - f.p_prev[k], 0.5 * f.p[k]);
@@ -190,6 +194,83 @@ void run(benchmark::State& state, const std::string& which) {
                  (extrapolate ? ", extrapolated start" : ""));
 }
 
+// The whole step as `hdisim run` takes it (BM_Stepper): the six-DOF Newmark stepper
+// with its coupling iteration, the film solves, the suspension, at dt = 1e-7 s, from
+// the steady attitude with the in-plane motion at rest (as `hdisim run` starts by
+// default: the shear sets the in-plane mode and, through it, the air-bearing modes
+// ringing) and optionally released higher (a harder case: 0.5 nm makes the fast modes
+// ring 7 times stronger). Arguments: grid, threads, release height in 0.1 nm.
+// Counters per nominal step: force evaluations (coupling iterations), Reynolds Newton
+// iterations.
+struct Stepping {
+  SliderCase c;
+  DynamicsOptions o;
+  std::unique_ptr<SliderForces> forces;
+  std::unique_ptr<TimeStepper> stepper;
+};
+
+Stepping& stepping(const std::string& which, int n, int threads, int release) {
+  static std::map<std::string, std::unique_ptr<Stepping>> cache;
+  const std::string key = which + std::to_string(n) + "/" + std::to_string(threads) + "/" + std::to_string(release);
+  auto it = cache.find(key);
+  if (it != cache.end()) return *it->second;
+  PluginRegistry registry = PluginRegistry::with_defaults();
+  registry.scan(HDISIM_PLUGIN_DIR);
+  const std::vector<std::string> overrides{"grid.nx=" + std::to_string(n), "grid.ny=" + std::to_string(n),
+                                           "solver.threads=" + std::to_string(threads), "dynamics.progress=false"};
+  const RunConfig config =
+      which == "mtp" ? load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides,
+                                   registry)
+                     : load_config_text(cml_config(n), "cml_femto_bench.toml", overrides, registry);
+  auto r = std::make_unique<Stepping>();
+  r->c = make_case(config, registry);
+  r->o = DynamicsOptions::from(config.section("dynamics"));
+  const SteadyResult st = solve_steady(steady_problem(r->c), r->c.attitude, {});
+  if (!st.converged) throw std::runtime_error("steady: " + st.failure);
+  const double L = r->c.grid().x_m.back();
+  const Vec6 ref{z_of(st.attitude, r->c.body, L), st.attitude.pitch_rad, st.attitude.roll_rad, 0, 0, 0};
+  r->forces = std::make_unique<SliderForces>(r->c, r->o, ref);
+  StepperState init;
+  init.q = ref;
+  init.q[0] += 0.1e-9 * release;
+  r->forces->settle(0.0, init.q);
+  r->stepper = std::make_unique<TimeStepper>(*r->forces, r->o, init);
+  r->stepper->initialise();
+  for (int k = 0; k < 20; ++k) r->stepper->advance();  // past the first steps' matrix builds
+  return *cache.emplace(key, std::move(r)).first->second;
+}
+
+void run_stepper(benchmark::State& state, const std::string& which) {
+  const int n = int(state.range(0)), threads = int(state.range(1)), release = int(state.range(2));
+  Stepping& r = stepping(which, n, threads, release);
+  const long c0 = r.stepper->state().coupling_iterations, n0 = r.stepper->state().reynolds_iterations;
+  long steps = 0;
+  double wall = 0, cpu = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double k0 = cpu_now();
+    for (int k = 0; k < kStepsPerIteration; ++k)
+      if (!r.stepper->advance()) state.SkipWithError(r.stepper->failure().c_str());
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += cpu_now() - k0;
+    steps += kStepsPerIteration;
+  }
+  state.counters["ms_per_step"] = 1e3 * wall / double(steps);
+  state.counters["cpu_ms_per_step"] = 1e3 * cpu / double(steps);
+  state.counters["evaluations_per_step"] = double(r.stepper->state().coupling_iterations - c0) / double(steps);
+  state.counters["newton_per_step"] = double(r.stepper->state().reynolds_iterations - n0) / double(steps);
+  state.SetLabel(which == "mtp" ? "femto_mtp (in contact)" : "CML femto, fukui_kaneko");
+}
+
+void BM_StepperCmlFemto(benchmark::State& s) {
+  if (!std::filesystem::exists(std::string(HDISIM_CML_SAMPLE_DIR) + "/Rail.dat")) {
+    s.SkipWithError("CML femto sample not found at HDISIM_CML_SAMPLE_DIR (tools/fetch_cml_sample.sh)");
+    return;
+  }
+  run_stepper(s, "cml");
+}
+void BM_StepperMtp(benchmark::State& s) { run_stepper(s, "mtp"); }
+
 void BM_TimeStepMtp(benchmark::State& s) { run(s, "mtp"); }
 void BM_TimeStepCmlFemto(benchmark::State& s) {
   if (!std::filesystem::exists(std::string(HDISIM_CML_SAMPLE_DIR) + "/Rail.dat")) {
@@ -212,6 +293,19 @@ BENCHMARK(BM_TimeStepMtp)
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_TimeStepCmlFemto)
     ->ArgsProduct({{129, 257, 513}, {1, 2}, {1, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->ComputeStatistics("min", min_of);
+// Args: grid nodes per side, threads, release height above steady (0.1 nm).
+BENCHMARK(BM_StepperCmlFemto)
+    ->ArgsProduct({{129, 257}, {1, 2}, {0, 5}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_StepperMtp)
+    ->ArgsProduct({{129, 257}, {1, 2}, {0, 5}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1)

@@ -20,7 +20,10 @@ using cli_test::run;
 using cli_test::slurp;
 
 // The micro-trailing-pad slider on a coarse grid, 1000 steps of 0.1 us from 1 nm
-// above its steady attitude.
+// above its steady attitude. With a little numerical damping (Newmark gamma = 0.6): on
+// 41^2 the film's heave damping is negative at its first air-bearing mode, so with
+// average acceleration that mode grows (docs/physics/dynamics.md, "Stability") and the
+// run's statistics depend on round-off and the coupling tolerance.
 fs::path write_config(const fs::path& dir, double t_end_s, const std::string& extra = "") {
   fs::create_directories(dir);
   const fs::path file = dir / "run.toml";
@@ -31,6 +34,7 @@ fs::path write_config(const fs::path& dir, double t_end_s, const std::string& ex
                       << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
                       << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
                       << "[dynamics]\ndt_s = 1e-7\nt_end_s = " << t_end_s << "\nstart_fh_offset_m = 1e-9\n"
+                      << "newmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
                       << "checkpoint_every_s = 0.2\nprogress = false\n"
                       << "[output]\nplots = false\n"
                       << extra;

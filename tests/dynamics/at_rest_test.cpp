@@ -92,6 +92,11 @@ TEST(DynamicsAtRest, TheSteadyAttitudeDoesNotDrift) {
   EXPECT_LT(worst_pitch, 1e-7);
   EXPECT_LT(worst_x, 2e-10);
   EXPECT_LE(worst_x, 1.2 * worst_x_half + 1e-13);  // no growth in the second half
+  // The first trial of each step (the linearised equations of motion with the accepted
+  // residual, docs/physics/dynamics.md "Prediction") is within tolerance at rest: one
+  // force evaluation per step (measured 10,001 in 10,000 steps, with initialise(); the
+  // extrapolated trial took 14,742).
+  EXPECT_LE(stepper.state().coupling_iterations, long(1.02 * steps));
 }
 
 }  // namespace

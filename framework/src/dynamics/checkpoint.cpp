@@ -9,7 +9,7 @@ namespace hdisim {
 
 namespace {
 
-constexpr std::int64_t kFormatVersion = 2;  // 2: state/iteration_stiffness (the predictor)
+constexpr std::int64_t kFormatVersion = 2;  // 2: state/iteration_stiffness, state/residual (the predictor)
 
 std::vector<double> vec(const Vec6& v) { return {v.begin(), v.end()}; }
 
@@ -48,6 +48,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
   w.write("state/a", vec(s.a), "m/s^2, rad/s^2, rad/s^2, m/s^2, m/s^2, rad/s^2");
   w.write("state/a_previous", vec(s.a_previous), "m/s^2, rad/s^2, rad/s^2, m/s^2, m/s^2, rad/s^2");
   w.write("state/reference", vec(cp.reference), "m, rad, rad, m, m, rad");
+  w.write("state/residual", vec(s.residual), "N, N m, N m, N, N, N m");
   w.write("state/iteration_matrix", std::vector<double>(s.iteration_matrix.begin(), s.iteration_matrix.end()), 6, 6);
   w.write("state/iteration_stiffness", std::vector<double>(s.iteration_stiffness.begin(), s.iteration_stiffness.end()),
           6, 6);
@@ -103,6 +104,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& 
   s.a = vec6(r.read("state/a"), file, "state/a");
   s.a_previous = vec6(r.read("state/a_previous"), file, "state/a_previous");
   cp.reference = vec6(r.read("state/reference"), file, "state/reference");
+  s.residual = vec6(r.read("state/residual"), file, "state/residual");
   const io::Matrix m = r.read_matrix("state/iteration_matrix");
   if (m.rows != 6 || m.cols != 6) throw std::runtime_error(file.string() + ": error: state/iteration_matrix is not 6 x 6");
   std::copy(m.values.begin(), m.values.end(), s.iteration_matrix.begin());

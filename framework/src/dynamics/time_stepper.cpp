@@ -55,6 +55,7 @@ TimeStepper::TimeStepper(SliderForces& forces, const DynamicsOptions& o, const S
 void TimeStepper::initialise() {
   const Vec6 F = f_.evaluate(s_.t_s, o_.dt_s, s_.q, s_.v, rec_);
   for (int k = 0; k < 6; ++k) s_.a[k] = F[k] / mass_[k];
+  s_.residual = Vec6{};
   s_.a_previous = s_.a;
   s_.extrapolate = false;
   s_.reynolds_iterations += rec_.reynolds_iterations;
@@ -83,18 +84,20 @@ void TimeStepper::refresh_iteration_matrix(double h) {
 Vec6 TimeStepper::predict(double h) const {
   // The first trial of a sub-step: one chord step of the equations of motion linearised
   // about the current state with the iteration matrix's stiffness and the suspension's
-  // damping, M a + C (v(a) - v_n) + K (q(a) - q_n) = M a_n (the current state is in
-  // balance), i.e. S (a - a_n) = -K (h v_n + h^2 a_n / 2) - C h a_n. Out of contact
-  // it takes a sub-step with one force evaluation about three times in four where the
-  // extrapolation 2 a_n - a_(n-1) took two about every second step: the fast
-  // air-bearing modes (omega h ~ 0.3) are what it misses (docs/physics/dynamics.md,
-  // "Coupling iteration"). Without a matrix for this h, the extrapolation.
+  // damping, M a + C (v(a) - v_n) + K (q(a) - q_n) = F_n, where F_n = M a_n - R_n with
+  // R_n the residual the current state was accepted with:
+  //   S (a - a_n) = -K (h v_n + h^2 a_n / 2) - C h a_n - R_n.
+  // The extrapolation 2 a_n - a_(n-1) missed the fast air-bearing modes (omega h ~ 0.3),
+  // and without R_n a step accepted near the tolerance hands its imbalance on, so that
+  // every second step needed a second force evaluation (docs/physics/dynamics.md,
+  // "Prediction"). Without a matrix for this h, the extrapolation.
   Vec6 a = s_.a;
   if (s_.iteration_h_s == h) {
     Vec6 rhs{};
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c)
         rhs[r] -= s_.iteration_stiffness[6 * r + c] * (h * s_.v[c] + 0.5 * h * h * s_.a[c]) + C_[r][c] * h * s_.a[c];
+    for (int r = 0; r < 6; ++r) rhs[r] -= s_.residual[r];
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) a[r] += s_.iteration_matrix[6 * r + c] * rhs[c];
   } else if (s_.extrapolate) {
@@ -128,6 +131,7 @@ bool TimeStepper::substep(double h, std::string& why) {
       worst = std::max(worst, std::fabs(R[k]) / scale_[k]);
     }
     if (worst <= o_.force_tolerance) {
+      s_.residual = R;
       s_.a_previous = s_.a;
       s_.q = q;
       s_.v = v;

@@ -18,6 +18,7 @@ struct StepperState {
   Vec6 q{}, v{}, a{};     // displacement, velocity, acceleration (SixDof order)
   Vec6 a_previous{};      // acceleration one sub-step back (the predictor extrapolates)
   bool extrapolate = false;
+  Vec6 residual{};        // M a - F at which the current state was accepted (the predictor's)
   int cut_level = 0;      // the nominal step runs as 2^cut_level sub-steps
   int easy_steps = 0;     // consecutive easy nominal steps at this cut level
   long steps_cut = 0;     // nominal steps that had to be cut
