@@ -233,7 +233,7 @@ Stepping& stepping(const std::string& which, int n, int threads, int release) {
   StepperState init;
   init.q = ref;
   init.q[0] += 0.1e-9 * release;
-  r->forces->settle(0.0, init.q);
+  r->forces->settle(0.0, init.q, st.bearing.pressure_Pa);
   r->stepper = std::make_unique<TimeStepper>(*r->forces, r->o, init);
   r->stepper->initialise();
   for (int k = 0; k < 20; ++k) r->stepper->advance();  // past the first steps' matrix builds
@@ -242,7 +242,14 @@ Stepping& stepping(const std::string& which, int n, int threads, int release) {
 
 void run_stepper(benchmark::State& state, const std::string& which) {
   const int n = int(state.range(0)), threads = int(state.range(1)), release = int(state.range(2));
-  Stepping& r = stepping(which, n, threads, release);
+  Stepping* rp = nullptr;
+  try {
+    rp = &stepping(which, n, threads, release);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  Stepping& r = *rp;
   const long c0 = r.stepper->state().coupling_iterations, n0 = r.stepper->state().reynolds_iterations;
   long steps = 0;
   double wall = 0, cpu = 0;

@@ -199,4 +199,23 @@ TEST(RunCommand, ResumeWithoutACheckpointSaysSo) {
   fs::remove_all(dir);
 }
 
+// The seed configuration released at its steady attitude, the trailing pad in contact
+// (no start offset): the film the run starts from is solved from the steady solution's
+// pressure. A cold start from ambient pressure stalls there (residual 35.5 at 129^2),
+// which stopped such runs before their first step.
+TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
+  const fs::path dir = fresh("steadycontact");
+  const auto r = run({"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "-o", (dir / "out").string(),
+                      "--set", "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.t_end_s=2e-6", "--set",
+                      "dynamics.start_fh_offset_m=0", "--set", "output.plots=false", "--set", "dynamics.progress=false"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = hdisim::io::read_json(dir / "out" / "summary.json");
+  EXPECT_TRUE(s["completed"].get<bool>());
+  // It starts where the steady solution is (0.72 nm at 129^2, in contact) and stays near it.
+  const auto& fh = s["signals"]["fh_min_m"];
+  EXPECT_NEAR(fh["mean"].get<double>(), 0.72e-9, 0.1e-9);
+  EXPECT_GT(s["signals"]["contact_N"]["mean"].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -21,11 +21,11 @@ ParamList DynamicsOptions::params() {
          "generalized force changes by less than this times the preload (moments: preload x slider length).")
       .positive()
       .max(1e-1);
-  p.real("film_tolerance", 1e-6, "1",
+  p.real("film_tolerance", 3e-6, "1",
          "Newton tolerance of the time-dependent Reynolds solves within a step (the scaled residual "
-         "of [solver] tolerance, which the steady solves keep). At 1e-6 the film's load error is "
-         "below 1e-6 of p_a times the slider area, about 1 % of force_tolerance at the femto sliders' "
-         "preloads: the force iteration cannot see it (docs/physics/dynamics.md).")
+         "of [solver] tolerance, which the steady solves keep at 1e-8). At 3e-6 the film's load error is "
+         "at most about 3e-6 of p_a times the slider area, 5 % of force_tolerance x preload for the "
+         "femto sliders, measured 7e-9 N: the force iteration cannot see it (docs/physics/dynamics.md).")
       .positive()
       .max(1e-3);
   p.integer("max_coupling_iterations", 8, "Coupling iterations per step; more cut the step.").min(2);

@@ -43,12 +43,14 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     history = std::make_unique<HistoryWriter>(history_file, restored.rows);
   } else {
     Attitude a0 = c.attitude;
+    std::vector<double> steady_p;
     if (o.start == "steady") {
       const SteadyResult s = solve_steady(steady_problem(c), c.attitude, setup.steady);
       if (!s.converged) throw std::runtime_error("the steady flying attitude to start from: " + s.failure);
       a0 = s.attitude;
       out.started_from_steady = true;
       out.steady_attitude = s.attitude;
+      steady_p = s.bearing.pressure_Pa;
     }
     out.reference = {z_of(a0, c.body, L), a0.pitch_rad, a0.roll_rad, 0.0, 0.0, 0.0};
     Attitude start = a0;
@@ -58,7 +60,7 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     out.initial_attitude = start;
     state.q = {z_of(start, c.body, L), start.pitch_rad, start.roll_rad, 0.0, 0.0, 0.0};
     forces = std::make_unique<SliderForces>(c, o, out.reference);
-    forces->settle(0.0, state.q);
+    forces->settle(0.0, state.q, steady_p);  // from the steady film: a cold start may not find one in contact
     history = std::make_unique<HistoryWriter>(history_file);
   }
 

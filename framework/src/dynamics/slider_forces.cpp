@@ -52,7 +52,7 @@ SliderForces::SliderForces(SliderCase& c, const DynamicsOptions& o, const Vec6& 
   tec_node_ = g.index(g.nx() - 1, jc);
 }
 
-void SliderForces::settle(double t_s, const Vec6& q) {
+void SliderForces::settle(double t_s, const Vec6& q, std::span<const double> guess) {
   if (c_.disk_profile) c_.disk_profile.object->height(t_s, z_disk_);
   if (!o_.air_bearing) {
     have_film_ = true;
@@ -60,8 +60,11 @@ void SliderForces::settle(double t_s, const Vec6& q) {
   }
   const Attitude a = attitude_of(q, c_.body, L_);
   const std::span<const double> z = c_.disk_profile ? std::span<const double>(z_disk_) : std::span<const double>();
-  c_.solver->solve_into(film_, a, have_film_ ? std::span<const double>(film_.pressure_Pa) : std::span<const double>(),
-                        z, nullptr);
+  std::span<const double> start = guess;
+  if (start.empty() && have_film_) start = film_.pressure_Pa;
+  if (!start.empty()) start_p_.assign(start.begin(), start.end());  // film_ is the output
+  c_.solver->solve_into(film_, a, start.empty() ? std::span<const double>() : std::span<const double>(start_p_), z,
+                        nullptr);
   have_film_ = true;
   have_previous_ = false;
 }

@@ -14,7 +14,7 @@ struct DynamicsOptions {
   double beta = 0.25, gamma = 0.5;  // Newmark (average acceleration: unconditionally stable, 2nd order)
   double force_tolerance = 1e-4;    // coupling iterations stop when every force changes by less than
                                     // this times the preload (moments: preload x L)
-  double film_tolerance = 1e-6;     // Reynolds Newton tolerance of the film solves within a step
+  double film_tolerance = 3e-6;     // Reynolds Newton tolerance of the film solves within a step
   int max_coupling_iterations = 8;  // more than this: the step is cut
   int max_step_cuts = 6;            // a step is halved at most this many times (dt_s / 2^6)
   int grow_after_steps = 8;         // a cut step is doubled back after this many easy sub-steps

@@ -33,8 +33,10 @@ class SliderForces {
   SliderForces(SliderCase& c, const DynamicsOptions& o, const Vec6& reference);
 
   // The film at rest at the state (steady Reynolds at its attitude, flat or with the
-  // disk at time t): the pressure history that a run starts from.
-  void settle(double t_s, const Vec6& q);
+  // disk at time t): the pressure history that a run starts from. `guess`: a pressure
+  // field to start the solve from (the steady solution nearby; a cold start from
+  // ambient pressure may not find a film in contact), else the last settled film.
+  void settle(double t_s, const Vec6& q, std::span<const double> guess = {});
 
   // Generalized forces at time t for the state (q, v), with the squeeze term of a
   // step of length dt from the last accepted film (accept()). Throws
