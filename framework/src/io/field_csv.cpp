@@ -1,7 +1,9 @@
 #include "hdisim/io/field_csv.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <stdexcept>
 
 namespace hdisim::io {
@@ -25,8 +27,21 @@ void write_header(std::FILE* f, const std::vector<std::string>& names) {
   std::fputc('\n', f);
 }
 
-// %.9g keeps nine significant digits: below the solvers' tolerances, half the size of %.17g.
-void write_value(std::FILE* f, double v, bool first) { std::fprintf(f, first ? "%.9g" : ",%.9g", v); }
+// Nine significant digits, printf's %.9g: below the solvers' tolerances, half the size
+// of %.17g. By std::to_chars into a row buffer: fprintf's formatting was 5 % of a
+// 257^2 steady run's CPU time (perf).
+void append_value(std::string& row, double v, bool first) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9);
+  if (!first) row += ',';
+  row.append(buf, r.ptr);
+}
+
+void write_row(std::FILE* f, std::string& row) {
+  row += '\n';
+  std::fwrite(row.data(), 1, row.size(), f);
+  row.clear();
+}
 
 }  // namespace
 
@@ -39,13 +54,14 @@ void write_field_csv(const std::filesystem::path& file, const Grid& grid, const 
   std::vector<std::string> names{"x_m", "y_m"};
   for (const auto& c : columns) names.push_back(c.name);
   write_header(f.get(), names);
+  std::string row;
   for (std::size_t j = 0; j < grid.ny(); ++j)
     for (std::size_t i = 0; i < grid.nx(); ++i) {
-      write_value(f.get(), grid.x_m[i], true);
-      write_value(f.get(), grid.y_m[j], false);
+      append_value(row, grid.x_m[i], true);
+      append_value(row, grid.y_m[j], false);
       const std::size_t k = grid.index(i, j);
-      for (const auto& c : columns) write_value(f.get(), c.values[k], false);
-      std::fputc('\n', f.get());
+      for (const auto& c : columns) append_value(row, c.values[k], false);
+      write_row(f.get(), row);
     }
   if (std::ferror(f.get())) throw std::runtime_error("error writing " + file.string());
 }
@@ -58,9 +74,10 @@ void write_table_csv(const std::filesystem::path& file, const std::vector<Column
   std::vector<std::string> names;
   for (const auto& c : columns) names.push_back(c.name);
   write_header(f.get(), names);
+  std::string row;
   for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t k = 0; k < columns.size(); ++k) write_value(f.get(), columns[k].values[r], k == 0);
-    std::fputc('\n', f.get());
+    for (std::size_t k = 0; k < columns.size(); ++k) append_value(row, columns[k].values[r], k == 0);
+    write_row(f.get(), row);
   }
   if (std::ferror(f.get())) throw std::runtime_error("error writing " + file.string());
 }
