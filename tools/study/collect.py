@@ -166,15 +166,20 @@ def write_table(out_dir, runs, key_columns, metrics, changes=False):
         previous = r if r["status"] == "ok" else previous
 
 
+_PYPLOT = []
+
+
 def pyplot():
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        return plt
-    except ImportError:
-        print(f"{PROG}: warning: no figures (python3-matplotlib is not installed)", file=sys.stderr)
-        return None
+    if not _PYPLOT:
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+            _PYPLOT.append(plt)
+        except ImportError:
+            print(f"{PROG}: warning: no figures (python3-matplotlib is not installed)", file=sys.stderr)
+            _PYPLOT.append(None)
+    return _PYPLOT[0]
 
 
 def draw_metrics(out_dir, runs, metrics, x_name, x_of, series_of, tick_of):
@@ -325,6 +330,9 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="mode", required=True)
     s = sub.add_parser("study")
+    s.add_argument("--wait-for-go", action="store_true",
+                   help="import the plotting library, then wait for a line 'go' on stdin (hdisim study "
+                        "starts this script with its engine); end quietly on anything else")
     s.add_argument("manifest")
     c = sub.add_parser("compare")
     c.add_argument("--out", required=True)
@@ -334,6 +342,10 @@ def main():
     c.add_argument("--label", action="append", default=[])
     c.add_argument("runs", nargs="+")
     a = p.parse_args()
+    if a.mode == "study" and a.wait_for_go:
+        pyplot()  # the import is most of this script's time: done while the cases run
+        if sys.stdin.readline().strip() != "go":
+            sys.exit(0)
     sys.exit(study(a) if a.mode == "study" else compare(a))
 
 

@@ -37,7 +37,8 @@ std::filesystem::path find_on_path(const std::string& program) {
   return {};
 }
 
-Child::Child(const std::vector<std::string>& argv, const std::filesystem::path& log, bool own_group) {
+Child::Child(const std::vector<std::string>& argv, const std::filesystem::path& log, bool own_group,
+             bool stdin_pipe) {
   const auto exe = find_on_path(argv.at(0));
   if (exe.empty()) throw std::runtime_error("cannot find '" + argv[0] + "' on PATH");
   std::vector<char*> args;
@@ -46,6 +47,11 @@ Child::Child(const std::vector<std::string>& argv, const std::filesystem::path& 
 
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
+  int pipe_fd[2] = {-1, -1};
+  if (stdin_pipe) {
+    if (::pipe2(pipe_fd, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    posix_spawn_file_actions_adddup2(&files, pipe_fd[0], 0);  // dup2 clears close-on-exec on fd 0
+  }
   if (!log.empty()) {
     posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&files, 1, 2);
@@ -68,7 +74,33 @@ Child::Child(const std::vector<std::string>& argv, const std::filesystem::path& 
   const int rc = posix_spawn(&pid_, exe.c_str(), &files, &attr, args.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   posix_spawnattr_destroy(&attr);
+  if (stdin_pipe) {
+    ::close(pipe_fd[0]);
+    if (rc == 0) stdin_fd_ = pipe_fd[1];
+    else ::close(pipe_fd[1]);
+  }
   if (rc != 0) throw std::runtime_error("cannot start " + exe.string() + ": " + std::strerror(rc));
+}
+
+Child::~Child() {
+  if (stdin_fd_ >= 0) ::close(stdin_fd_);  // EOF: a child waiting to be released stops
+}
+
+void Child::release(const std::string& text) {
+  if (stdin_fd_ < 0) return;
+  // A child that has already gone makes the write fail with EPIPE, not SIGPIPE.
+  struct sigaction ignore {}, old {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &old);
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(stdin_fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += std::size_t(n);
+  }
+  ::sigaction(SIGPIPE, &old, nullptr);
+  ::close(stdin_fd_);
+  stdin_fd_ = -1;
 }
 
 std::optional<int> Child::poll() {

@@ -17,7 +17,14 @@ class Child {
   // (truncated); otherwise they are this process's. `own_group`: the child leads a
   // new process group, so a terminal's Ctrl-C reaches only the parent, which decides
   // how to pass it on. Throws std::runtime_error when argv[0] cannot be started.
-  explicit Child(const std::vector<std::string>& argv, const std::filesystem::path& log = {}, bool own_group = false);
+  // `stdin_pipe`: the child's stdin is a pipe that release() writes to and closes.
+  explicit Child(const std::vector<std::string>& argv, const std::filesystem::path& log = {}, bool own_group = false,
+                 bool stdin_pipe = false);
+  ~Child();
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  // Writes `text` to the child's stdin pipe and closes it (EOF after it).
+  void release(const std::string& text);
   // The exit code once the child has ended (128 + N after signal N), else nullopt.
   std::optional<int> poll();
   int wait();
@@ -25,6 +32,7 @@ class Child {
 
  private:
   pid_t pid_ = -1;
+  int stdin_fd_ = -1;  // write end of the child's stdin pipe
   std::optional<int> status_;
 };
 

@@ -178,11 +178,15 @@ std::vector<std::string> snakemake_argv(const Study& study, const RunOptions& op
   return argv;
 }
 
-int run_collect(const std::vector<std::string>& args, std::ostream& out) {
+std::vector<std::string> collect_argv(const std::vector<std::string>& args) {
   std::vector<std::string> argv{kPython, tool("collect.py").string()};
   argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+int run_collect(const std::vector<std::string>& args, std::ostream& out) {
   out.flush();
-  Child child(argv);
+  Child child(collect_argv(args));
   return child.wait();
 }
 
@@ -264,6 +268,11 @@ Outcome run_study(const Study& study, const RunOptions& options, std::ostream& o
   int engine_exit = 0;
   int forwarded = 0;
   Counts shown{study.cases.size() + 1, 0, 0, 0};
+  // The collecting script starts now and imports its plotting library (0.8 s, while
+  // Snakemake starts up on one core), then waits on its stdin for the engine to end.
+  // Its own process group: a terminal's Ctrl-C must not stop it, the partial results
+  // are collected after an interrupt too.
+  Child collector(collect_argv({"study", "--wait-for-go", (dir / "cases.json").string()}), {}, true, true);
   {
     SignalGuard guard;
     Child engine(snakemake_argv(study, options), dir / "snakemake.log", true);
@@ -282,7 +291,7 @@ Outcome run_study(const Study& study, const RunOptions& options, std::ostream& o
         print_progress(out, study, n);
         shown = n;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the engine's end is noticed within 50 ms
     }
   }
   const Counts n = count(study);
@@ -311,7 +320,9 @@ Outcome run_study(const Study& study, const RunOptions& options, std::ostream& o
   if (result.interrupted)
     out << "interrupted with " << n.done << " of " << study.cases.size()
         << " cases done: run the same command again to do the rest" << std::endl;
-  result.collected = run_collect({"study", (dir / "cases.json").string()}, out) == 0;
+  out.flush();
+  collector.release("go\n");
+  result.collected = collector.wait() == 0;
   return result;
 }
 
