@@ -175,6 +175,17 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
   SteadyResult out;
   Eval cur, trial;
   run.evaluate(initial, {}, cur);
+  // Whether the bearing solver's last solve (what its load sensitivity differentiates,
+  // and the contact model's warm state) is at `cur`: not after a rejected trial.
+  bool solved_at_cur = true;
+  auto back_to_cur = [&] {
+    if (solved_at_cur) return;
+    // The last iteration's trials were all rejected: solve at cur again (warm from its
+    // own pressure: no Newton step) so that the Jacobian is cur's, not the last trial's.
+    const std::vector<double> p = cur.bearing.pressure_Pa;
+    run.evaluate(cur.attitude, p, cur);
+    solved_at_cur = true;
+  };
   Eigen::Matrix3d broyden = Eigen::Matrix3d::Zero();  // d(shear moments)/d(attitude), secant estimate
   std::optional<std::array<double, 2>> last_shear;
   std::optional<Eigen::Vector3d> last_q;
@@ -205,6 +216,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     out.iterations = it + 1;
     if (done || it + 1 >= options.max_iterations) {
       // Stiffness at the final attitude (the Jacobian of the last solve).
+      back_to_cur();
       run.jacobian(cur, out.stiffness, out.surface_stiffness);
       out.history.push_back(rec);
       out.converged = done;
@@ -237,6 +249,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     last_shear = cur.shear_moment;
 
     Matrix3 kair, ksurf;
+    back_to_cur();
     Eigen::Matrix3d J = run.jacobian(cur, kair, ksurf);
     out.stiffness = kair;
     out.surface_stiffness = ksurf;
@@ -303,6 +316,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
                         cur.attitude.roll_rad + alpha * step[2]};
       bool solved = alpha > 0;
       if (solved) {
+        solved_at_cur = false;
         try {
           run.evaluate(ta, cur.bearing.pressure_Pa, trial);
         } catch (const ConvergenceError&) {
@@ -343,6 +357,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       out.failure = format("no equilibrium: the load capacity is below the preload; at a minimum spacing of "
                            "%.3g nm the air bearing carries %.4g N of the %.4g N preload",
                            best_upward_hmin * 1e9, best_upward_N, cur.suspension.preload_N);
+      back_to_cur();
       run.jacobian(cur, out.stiffness, out.surface_stiffness);
       break;
     }
@@ -358,7 +373,10 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
                        "or tighten [solver] tolerance";
       break;
     }
-    if (accepted) std::swap(cur, trial);
+    if (accepted) {
+      std::swap(cur, trial);
+      solved_at_cur = true;
+    }
   }
   out.attitude = cur.attitude;
   out.bearing = std::move(cur.bearing);
