@@ -205,6 +205,69 @@ TEST(ElasticPatch, WarmStartSameAnswerFewerIterations) {
   EXPECT_LT(worst / cold.max_pressure_Pa(), 1e-5);
 }
 
+// The benchmark's case (bench/contact_bench.cpp, BM_HertzWarm/256): 256^2 cells,
+// sphere R = 1 mm pressed 10 nm, re-solved warm after a 1 % change of approach. The
+// warm start is scaled to the new approach before the iterations (and the first ones
+// run in single precision): 12 iterations measured (13 before the scaling; the cold
+// solve 22); asserted at most 14, a margin of 2 for rounding differences between
+// FFTW's plans. The answer is the cold solve's to the tolerance.
+TEST(ElasticPatch, WarmResolveAfterOnePercentApproachIsQuick) {
+  const std::size_t n = 256;
+  const double E = default_e_star(), delta = 10e-9, d = 3.2 * std::sqrt(kR * delta) / double(n);
+  const auto g0 = sphere_gap(n, n, d, 0.5 * double(n) * d, 0.5 * double(n) * d, kR);
+  ElasticPatch warm(n, n, d, d, E, kPlan), cold(n, n, d, d, E, kPlan);
+  ASSERT_TRUE(warm.solve(shifted(g0, delta), SolveOptions{}).converged);
+  const auto g1 = shifted(g0, 1.01 * delta);
+  const auto w = warm.solve(g1, SolveOptions{});
+  const auto c = cold.solve(g1, SolveOptions{});
+  ASSERT_TRUE(w.converged && c.converged);
+  std::printf("256^2 warm re-solve: %d iterations (cold %d), residual %.2e\n", w.iterations, c.iterations,
+              w.residual);
+  EXPECT_LE(w.iterations, 14);
+  EXPECT_LT(w.residual, 1e-8);
+  // Both exact for rigid gaps within 1e-8 delta' of g1: forces agree to ~1.5e-8 each.
+  EXPECT_NEAR(warm.force_N() / cold.force_N(), 1.0, 5e-8);
+  double worst = 0;
+  for (std::size_t k = 0; k < warm.size(); ++k)
+    worst = std::max(worst, std::fabs(warm.pressure_Pa()[k] - cold.pressure_Pa()[k]));
+  EXPECT_LT(worst / cold.max_pressure_Pa(), 1e-5);
+}
+
+// The warm start's prediction must be safe for any change of the gap, not only a
+// uniform approach: a tilt with a retraction (the pressure scales down), a change
+// that opens the gap almost everywhere, and a shift sideways each converge to the
+// cold answer. A restart from the pressure alone (as restore() brings it back)
+// repeats the uninterrupted re-solve bit for bit.
+TEST(ElasticPatch, WarmStartPredictionSafeForAnyGapChange) {
+  const std::size_t n = 96;
+  const double E = default_e_star(), delta = 10e-9, d = 3.2 * std::sqrt(kR * delta) / double(n);
+  const double c0 = 0.5 * double(n) * d;
+  const auto base = shifted(sphere_gap(n, n, d, c0, c0, kR), delta);
+  auto tilted = base, opened = base, moved = shifted(sphere_gap(n, n, d, c0 + 3 * d, c0 - 2 * d, kR), delta);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      tilted[j * n + i] += 0.2e-9 + 2e-4 * (double(i) + 0.5 - 0.5 * double(n)) * d;
+      opened[j * n + i] += 0.97 * delta;
+    }
+  for (const auto* g1 : {&tilted, &opened, &moved}) {
+    ElasticPatch warm(n, n, d, d, E, kPlan), cold(n, n, d, d, E, kPlan), again(n, n, d, d, E, kPlan);
+    ASSERT_TRUE(warm.solve(base, SolveOptions{}).converged);
+    const std::vector<double> start(warm.pressure_Pa().begin(), warm.pressure_Pa().end());
+    const auto w = warm.solve(*g1, SolveOptions{});
+    const auto c = cold.solve(*g1, SolveOptions{});
+    ASSERT_TRUE(w.converged && c.converged);
+    EXPECT_LT(w.residual, 1e-8);
+    EXPECT_NEAR(warm.force_N() / cold.force_N(), 1.0, 1e-6);
+    again.set_pressure(start);
+    const auto a = again.solve(*g1, SolveOptions{});
+    EXPECT_EQ(a.iterations, w.iterations);
+    for (std::size_t k = 0; k < warm.size(); ++k) {
+      ASSERT_EQ(again.pressure_Pa()[k], warm.pressure_Pa()[k]) << k;
+      ASSERT_EQ(again.deflection_m()[k], warm.deflection_m()[k]) << k;
+    }
+  }
+}
+
 // What the steady solver relies on: central differences of re-solves are smooth to
 // the tolerance. dF/d(delta) from steps of 1e-4 and 1e-3 of the approach agree to
 // 0.1 %, and with the Hertz stiffness 2 E* a to 2 %.

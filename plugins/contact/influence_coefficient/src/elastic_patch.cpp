@@ -27,13 +27,17 @@ struct FftwCleanupOnUnload {
 using detail::fft_size;
 using detail::PrunedConvolution;
 
-// The deflection on the padded (2 m0) x (2 m1) grid; the preconditioner on the
-// m0 x m1 torus (a quarter of the work, in single precision: it need only be close).
+// The deflection on the padded (2 m0) x (2 m1) grid, in double precision and, for the
+// solver's first iterations, in single; the preconditioner on the m0 x m1 torus (a
+// quarter of the work, in single precision: it need only be close).
 struct ElasticPatch::Fft {
   PrunedConvolution<double> deflection;
+  PrunedConvolution<float> coarse_deflection;
   PrunedConvolution<float> preconditioner;
   Fft(std::size_t nx, std::size_t ny, std::size_t m0, std::size_t m1, unsigned flags, int threads)
-      : deflection(nx, ny, 2 * m0, 2 * m1, flags, threads), preconditioner(nx, ny, m0, m1, flags, threads) {}
+      : deflection(nx, ny, 2 * m0, 2 * m1, flags, threads),
+        coarse_deflection(nx, ny, 2 * m0, 2 * m1, flags, threads),
+        preconditioner(nx, ny, m0, m1, flags, threads) {}
 };
 
 namespace {
@@ -124,6 +128,8 @@ ElasticPatch::ElasticPatch(std::size_t nx, std::size_t ny, double dx_m, double d
   const std::vector<double> hat = kernel_spectrum(quadrant_, nx, ny, n0, n1);
   kernel_hat_.resize(hat.size());
   for (std::size_t k = 0; k < hat.size(); ++k) kernel_hat_[k] = hat[k] / N;
+  kernel_hat_f_.resize(hat.size());
+  for (std::size_t k = 0; k < hat.size(); ++k) kernel_hat_f_[k] = float(kernel_hat_[k]);
   const std::vector<double> s = periodic_spectrum(m0, m1, dx_, dy_, e_star_);
   inverse_hat_.resize(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) inverse_hat_[k] = float(1.0 / (s[k] * double(m0 * m1)));
@@ -161,6 +167,38 @@ void ElasticPatch::add_column(std::size_t k, double c) {
   }
 }
 
+bool ElasticPatch::predict(std::span<const double> gap0) {
+  // The warm start scaled, p -> s p, by the s that minimises the elastic energy
+  // 1/2 p.K p + p.g0 along p (its deflection is s u, known: no convolution). After a
+  // change of approach d -> d' the deflection in the contact must grow by d' - d,
+  // which this supplies to first order; kept only if it also lowers the largest
+  // violation of the contact conditions (else the plain warm start), so it can cost
+  // at most two O(N) passes. Uses only p and u = K p, which follow from the state.
+  // True if it scaled.
+  const std::size_t n = size();
+  double pg = 0, pu = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    pg += p_[k] * gap0[k];
+    pu += p_[k] * u_[k];
+  }
+  if (!(pu > 0)) return false;  // no warm start
+  const double s = -pg / pu;
+  if (!(s > 0) || s == 1 || !std::isfinite(s)) return false;
+  double before = 0, after = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double g1 = gap0[k] + u_[k], gs = gap0[k] + s * u_[k];
+    const bool loaded = p_[k] > 0;
+    before = std::max(before, loaded ? std::fabs(g1) : -g1);
+    after = std::max(after, loaded ? std::fabs(gs) : -gs);
+  }
+  if (!(after < before)) return false;
+  for (std::size_t k = 0; k < n; ++k) {
+    p_[k] *= s;
+    u_[k] *= s;
+  }
+  return true;
+}
+
 SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions& opt) {
   const std::size_t n = size();
   if (gap0.size() != n)
@@ -181,7 +219,16 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
   // masked sums vectorise.
   SolveReport rep;
   double zg_old = 0;
-  bool exact = true;  // u = K p from a full convolution, not accumulated updates
+  // u = K p from a full convolution, not accumulated updates. The scaled warm start's
+  // s (K p) differs from K (s p) by rounding: the answer is confirmed on the latter, so
+  // that a run restored from state() (which recomputes u = K p) repeats bit for bit.
+  bool exact = !predict(gap0);
+  // Far from the answer (residual above kCoarse) the deflections are convolved in
+  // single precision (their rounding, ~1e-7 of each step, is far below the residual
+  // then); from the first residual below it on, in double, after one fresh double
+  // deflection if u holds single-precision parts.
+  bool precise = false;  // double precision only, for the rest of this solve
+  bool rough = false;    // u holds single-precision contributions
   std::fill(free_.begin(), free_.end(), 0.0);
   for (int it = 0;; ++it) {
     double violation = 0;
@@ -198,11 +245,23 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
     }
     rep.iterations = it;
     rep.residual = violation / interference;
+    if (!precise && rep.residual <= kCoarse) {
+      precise = true;
+      if (rough) {
+        deflect(p_, u_);
+        exact = true;
+        rough = false;
+        --it;
+        continue;
+      }
+    }
     if (rep.residual < opt.tolerance) {
       if (exact) return rep;
       // Confirm on the exact deflection (the updates drift by rounding only).
       deflect(p_, u_);
       exact = true;
+      rough = false;
+      precise = true;
       --it;
       continue;
     }
@@ -222,7 +281,10 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
     const double beta = changes > 0 || zg_old == 0 ? 0.0 : zg / zg_old;
     zg_old = zg;
     for (std::size_t k = 0; k < n; ++k) t_[k] = free_[k] * (z_[k] + beta * t_[k]);
-    deflect(t_, r_);
+    if (precise)
+      deflect(t_, r_);
+    else
+      fft_->coarse_deflection.apply(t_.data(), r_.data(), kernel_hat_f_.data());
     double num = 0, den = 0;
     for (std::size_t k = 0; k < n; ++k) {
       num += g_[k] * t_[k];
@@ -231,13 +293,15 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
     if (!(den > 0) || !(num > 0)) {
       // No descent along this direction (rounding level): restart from the
       // preconditioned gradient on the exact deflection, or give up if that was it.
-      if (beta == 0 && exact) {
+      if (beta == 0 && exact && precise) {
         rep.converged = false;
         return rep;
       }
       zg_old = 0;
       if (!exact) deflect(p_, u_);
       exact = true;
+      rough = false;
+      precise = true;
       continue;
     }
     const double tau = num / den;
@@ -259,12 +323,17 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
         p_[k] = step;
       }
     }
-    if (ncut > kSparseCuts) {
+    if (ncut > kSparseCuts && precise) {
       deflect(p_, u_);
       exact = true;
+    } else if (ncut > kSparseCuts) {
+      fft_->coarse_deflection.apply(p_.data(), u_.data(), kernel_hat_f_.data());
+      exact = false;
+      rough = true;
     } else {
       for (std::size_t c = 0; c < ncut; ++c) add_column(cut_[c], cut_value_[c]);
       exact = false;
+      rough = rough || !precise;
     }
   }
 }

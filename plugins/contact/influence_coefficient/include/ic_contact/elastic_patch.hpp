@@ -73,14 +73,18 @@ class ElasticPatch {
  private:
   // Projected cells corrected column by column (each costs about 1/40 of a convolution).
   static constexpr std::size_t kSparseCuts = 32;
+  // Residual above which the solver's deflections are convolved in single precision.
+  static constexpr double kCoarse = 1e-4;
   struct Fft;
   void add_column(std::size_t k, double c);
+  bool predict(std::span<const double> rigid_gap_m);  // improves the warm start before the iterations
 
   std::size_t nx_, ny_;
   double dx_, dy_, e_star_, self_compliance_ = 0;
   std::unique_ptr<Fft> fft_;
   std::vector<double> quadrant_;    // coefficients for offsets (di, dj) >= 0, at dj * nx + di (m/Pa)
   std::vector<double> kernel_hat_;  // their padded spectrum, normalised
+  std::vector<float> kernel_hat_f_;  // the same in single precision
   std::vector<float> inverse_hat_;  // the preconditioner's spectrum
   std::vector<double> p_, u_, g_, t_, r_, z_;
   std::vector<double> free_;  // 1 where the pressure may move, else 0
