@@ -207,10 +207,11 @@ TEST(ElasticPatch, WarmStartSameAnswerFewerIterations) {
 
 // The benchmark's case (bench/contact_bench.cpp, BM_HertzWarm/256): 256^2 cells,
 // sphere R = 1 mm pressed 10 nm, re-solved warm after a 1 % change of approach. The
-// warm start is scaled to the new approach before the iterations (and the first ones
-// run in single precision): 12 iterations measured (13 before the scaling; the cold
-// solve 22); asserted at most 14, a margin of 2 for rounding differences between
-// FFTW's plans. The answer is the cold solve's to the tolerance.
+// warm start is scaled to the new approach before the iterations (the updates of the
+// deflection are convolved in single precision, the answer confirmed in double): 12
+// iterations measured (13 before the scaling; the cold solve 22); asserted at most
+// 14, a margin of 2 for rounding differences between FFTW's plans. The answer is the
+// cold solve's to the tolerance.
 TEST(ElasticPatch, WarmResolveAfterOnePercentApproachIsQuick) {
   const std::size_t n = 256;
   const double E = default_e_star(), delta = 10e-9, d = 3.2 * std::sqrt(kR * delta) / double(n);

@@ -223,12 +223,12 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
   // s (K p) differs from K (s p) by rounding: the answer is confirmed on the latter, so
   // that a run restored from state() (which recomputes u = K p) repeats bit for bit.
   bool exact = !predict(gap0);
-  // Far from the answer (residual above kCoarse) the deflections are convolved in
-  // single precision (their rounding, ~1e-7 of each step, is far below the residual
-  // then); from the first residual below it on, in double, after one fresh double
-  // deflection if u holds single-precision parts.
+  // The updates of u are convolved in single precision: their rounding is a small
+  // fraction (kSingle) of each update, which shrinks with the residual. `rough` bounds
+  // what they have added up to; when the violation comes within kRefresh of it, u is
+  // recomputed in double (and the answer is always confirmed in double).
   bool precise = false;  // double precision only, for the rest of this solve
-  bool rough = false;    // u holds single-precision contributions
+  double rough = 0;      // bound on u's error from single-precision convolutions (m)
   std::fill(free_.begin(), free_.end(), 0.0);
   for (int it = 0;; ++it) {
     double violation = 0;
@@ -245,23 +245,19 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
     }
     rep.iterations = it;
     rep.residual = violation / interference;
-    if (!precise && rep.residual <= kCoarse) {
-      precise = true;
-      if (rough) {
-        deflect(p_, u_);
-        exact = true;
-        rough = false;
-        --it;
-        continue;
-      }
+    if (rough > 0 && violation < kRefresh * rough) {
+      deflect(p_, u_);
+      exact = true;
+      rough = 0;
+      --it;
+      continue;
     }
     if (rep.residual < opt.tolerance) {
       if (exact) return rep;
       // Confirm on the exact deflection (the updates drift by rounding only).
       deflect(p_, u_);
       exact = true;
-      rough = false;
-      precise = true;
+      rough = 0;
       --it;
       continue;
     }
@@ -300,18 +296,22 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
       zg_old = 0;
       if (!exact) deflect(p_, u_);
       exact = true;
-      rough = false;
+      rough = 0;
       precise = true;
       continue;
     }
     const double tau = num / den;
     // Step along -t, projection onto p >= 0, and the deflection by linearity:
     // u - tau K t plus the projected cells' corrections column by column when they are
-    // few (near convergence, usually none), else one full convolution.
+    // few (near convergence, usually none), else one full convolution (in single
+    // precision: of the cut values, z).
     std::size_t ncut = 0;
+    double largest = 0;  // of |K t|
     for (std::size_t k = 0; k < n; ++k) {
       const double step = p_[k] - tau * t_[k];
       u_[k] -= tau * r_[k];
+      largest = std::max(largest, std::fabs(r_[k]));
+      z_[k] = std::max(0.0, -step);
       if (step < 0) {
         if (ncut < kSparseCuts) {
           cut_[ncut] = std::uint32_t(k);
@@ -323,17 +323,21 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
         p_[k] = step;
       }
     }
+    exact = false;
+    if (!precise) rough += kSingle * tau * largest;
     if (ncut > kSparseCuts && precise) {
       deflect(p_, u_);
       exact = true;
     } else if (ncut > kSparseCuts) {
-      fft_->coarse_deflection.apply(p_.data(), u_.data(), kernel_hat_f_.data());
-      exact = false;
-      rough = true;
+      fft_->coarse_deflection.apply(z_.data(), r_.data(), kernel_hat_f_.data());
+      double cut_largest = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        u_[k] += r_[k];
+        cut_largest = std::max(cut_largest, std::fabs(r_[k]));
+      }
+      rough += kSingle * cut_largest;
     } else {
       for (std::size_t c = 0; c < ncut; ++c) add_column(cut_[c], cut_value_[c]);
-      exact = false;
-      rough = rough || !precise;
     }
   }
 }

@@ -73,8 +73,10 @@ class ElasticPatch {
  private:
   // Projected cells corrected column by column (each costs about 1/40 of a convolution).
   static constexpr std::size_t kSparseCuts = 32;
-  // Residual above which the solver's deflections are convolved in single precision.
-  static constexpr double kCoarse = 1e-4;
+  // The solver's updates of the deflection are convolved in single precision, with a
+  // rounding error of at most kSingle of their largest value; u is recomputed in
+  // double when the violation comes within kRefresh of the accumulated bound.
+  static constexpr double kSingle = 1e-6, kRefresh = 10;
   struct Fft;
   void add_column(std::size_t k, double c);
   bool predict(std::span<const double> rigid_gap_m);  // improves the warm start before the iterations
