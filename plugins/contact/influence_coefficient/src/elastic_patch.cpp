@@ -167,14 +167,15 @@ void ElasticPatch::add_column(std::size_t k, double c) {
   }
 }
 
-bool ElasticPatch::predict(std::span<const double> gap0) {
+bool ElasticPatch::predict(std::span<const double> gap0, double converged) {
   // The warm start scaled, p -> s p, by the s that minimises the elastic energy
   // 1/2 p.K p + p.g0 along p (its deflection is s u, known: no convolution). After a
   // change of approach d -> d' the deflection in the contact must grow by d' - d,
   // which this supplies to first order; kept only if it also lowers the largest
   // violation of the contact conditions (else the plain warm start), so it can cost
-  // at most two O(N) passes. Uses only p and u = K p, which follow from the state.
-  // True if it scaled.
+  // at most two O(N) passes, and not if the warm start already meets the tolerance
+  // (violation below `converged`). Uses only p and u = K p, which follow from the
+  // state. True if it scaled.
   const std::size_t n = size();
   double pg = 0, pu = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -191,7 +192,7 @@ bool ElasticPatch::predict(std::span<const double> gap0) {
     before = std::max(before, loaded ? std::fabs(g1) : -g1);
     after = std::max(after, loaded ? std::fabs(gs) : -gs);
   }
-  if (!(after < before)) return false;
+  if (before < converged || !(after < before)) return false;
   for (std::size_t k = 0; k < n; ++k) {
     p_[k] *= s;
     u_[k] *= s;
@@ -222,7 +223,7 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
   // u = K p from a full convolution, not accumulated updates. The scaled warm start's
   // s (K p) differs from K (s p) by rounding: the answer is confirmed on the latter, so
   // that a run restored from state() (which recomputes u = K p) repeats bit for bit.
-  bool exact = !predict(gap0);
+  bool exact = !predict(gap0, opt.tolerance * interference);
   // The updates of u are convolved in single precision: their rounding is a small
   // fraction (kSingle) of each update, which shrinks with the residual. `rough` bounds
   // what they have added up to; when the violation comes within kRefresh of it, u is

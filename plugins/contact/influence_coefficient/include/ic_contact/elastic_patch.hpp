@@ -79,7 +79,7 @@ class ElasticPatch {
   static constexpr double kSingle = 1e-6, kRefresh = 10;
   struct Fft;
   void add_column(std::size_t k, double c);
-  bool predict(std::span<const double> rigid_gap_m);  // improves the warm start before the iterations
+  bool predict(std::span<const double> rigid_gap_m, double converged);  // improves the warm start before the iterations
 
   std::size_t nx_, ny_;
   double dx_, dy_, e_star_, self_compliance_ = 0;
