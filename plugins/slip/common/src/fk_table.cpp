@@ -68,14 +68,9 @@ void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std:
     for (std::size_t k = 0; k < n; ++k) s[k] = fast_log(d[k]);  // vectorised; garbage outside the table, unused
     std::size_t outside = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const bool in = d[k] >= d_lo_ && d[k] < d_hi_;
+      const bool in = in_table(d[k]);
       outside += !in;
-      const double x = in ? (s[k] - s_lo_) * inv_h_ : 0.0;
-      const int i = std::clamp(static_cast<int>(x), 0, n_cells_ - 1);
-      const double t = x - i;
-      const Cell& c = cells_[static_cast<std::size_t>(i)];
-      z[k] = c.a0 + t * (c.a1 + t * (c.a2 + t * c.a3));
-      dz[k] = (c.a1 + t * (2 * c.a2 + 3 * t * c.a3)) * inv_h_;
+      interpolate(in ? s[k] : s_lo_, z[k], dz[k]);  // outside: any cell, replaced below
     }
     for (std::size_t k = 0; k < n; ++k) q[k] = fast_exp(z[k]);  // vectorised
     if (want_d) {
@@ -84,7 +79,7 @@ void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std:
     }
     if (outside > 0)
       for (std::size_t k = 0; k < n; ++k)
-        if (!(d[k] >= d_lo_ && d[k] < d_hi_)) {
+        if (!in_table(d[k])) {
           double qq, dd;
           eval(d[k], qq, dd);
           q[k] = qq;

@@ -35,13 +35,9 @@ class FkTable {
   // Qbar = 6 Q_p/D and dQbar/dD at D. D <= 0 (contact) gives Qbar = +inf, the limit of
   // the Fukui-Kaneko flow factor; NaN stays NaN.
   void eval(double D, double& qbar, double& dqbar_dD) const noexcept {
-    if (D >= d_lo_ && D < d_hi_) [[likely]] {
-      const double x = (std::log(D) - s_lo_) * inv_h_;
-      const int i = std::clamp(static_cast<int>(x), 0, n_cells_ - 1);
-      const double t = x - i;
-      const Cell& c = cells_[static_cast<std::size_t>(i)];
-      const double z = c.a0 + t * (c.a1 + t * (c.a2 + t * c.a3));
-      const double dz_ds = (c.a1 + t * (2 * c.a2 + 3 * t * c.a3)) * inv_h_;
+    if (in_table(D)) [[likely]] {
+      double z, dz_ds;
+      interpolate(std::log(D), z, dz_ds);
       qbar = std::exp(z);
       dqbar_dD = qbar * dz_ds / D;
     } else if (D >= d_hi_) {
@@ -82,6 +78,17 @@ class FkTable {
     double a0, a1, a2, a3;  // z = a0 + t (a1 + t (a2 + t a3)), t in [0, 1] across the cell
   };
   std::vector<Cell> cells_;
+  bool in_table(double D) const noexcept { return D >= d_lo_ && D < d_hi_; }
+  // z = ln Qbar and dz/ds at s = ln D inside the table: the cell's cubic.
+  void interpolate(double s, double& z, double& dz_ds) const noexcept {
+    const double x = (s - s_lo_) * inv_h_;
+    const int i = std::clamp(static_cast<int>(x), 0, n_cells_ - 1);
+    const double t = x - i;
+    const Cell& c = cells_[static_cast<std::size_t>(i)];
+    z = c.a0 + t * (c.a1 + t * (c.a2 + t * c.a3));
+    dz_ds = (c.a1 + t * (2 * c.a2 + 3 * t * c.a3)) * inv_h_;
+  }
+
   double s_lo_ = 0, inv_h_ = 0, d_lo_ = 0, d_hi_ = 0;
   int n_cells_ = 0;
   int fixes_ = 0;
