@@ -61,10 +61,8 @@ void SliderForces::settle(double t_s, const Vec6& q, std::span<const double> gue
   const Attitude a = attitude_of(q, c_.body, L_);
   const std::span<const double> z = c_.disk_profile ? std::span<const double>(z_disk_) : std::span<const double>();
   std::span<const double> start = guess;
-  if (start.empty() && have_film_) start = film_.pressure_Pa;
-  if (!start.empty()) start_p_.assign(start.begin(), start.end());  // film_ is the output
-  c_.solver->solve_into(film_, a, start.empty() ? std::span<const double>() : std::span<const double>(start_p_), z,
-                        nullptr);
+  if (start.empty() && have_film_) start = film_.pressure_Pa;  // solve_into reads it before writing film_
+  c_.solver->solve_into(film_, a, start, z, nullptr);
   have_film_ = true;
   have_previous_ = false;
 }

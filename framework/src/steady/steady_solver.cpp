@@ -181,9 +181,9 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
   auto back_to_cur = [&] {
     if (solved_at_cur) return;
     // The last iteration's trials were all rejected: solve at cur again (warm from its
-    // own pressure: no Newton step) so that the Jacobian is cur's, not the last trial's.
-    const std::vector<double> p = cur.bearing.pressure_Pa;
-    run.evaluate(cur.attitude, p, cur);
+    // own pressure, which solve_into reads before writing: no Newton step) so that the
+    // Jacobian is cur's, not the last trial's.
+    run.evaluate(cur.attitude, cur.bearing.pressure_Pa, cur);
     solved_at_cur = true;
   };
   Eigen::Matrix3d broyden = Eigen::Matrix3d::Zero();  // d(shear moments)/d(attitude), secant estimate
