@@ -45,13 +45,12 @@ Child::Child(const std::vector<std::string>& argv, const std::filesystem::path& 
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
 
+  int pipe_fd[2] = {-1, -1};
+  if (stdin_pipe && ::pipe2(pipe_fd, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
-  int pipe_fd[2] = {-1, -1};
-  if (stdin_pipe) {
-    if (::pipe2(pipe_fd, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-    posix_spawn_file_actions_adddup2(&files, pipe_fd[0], 0);  // dup2 clears close-on-exec on fd 0
-  }
+  if (stdin_pipe) posix_spawn_file_actions_adddup2(&files, pipe_fd[0], 0);  // dup2 clears close-on-exec on fd 0
   if (!log.empty()) {
     posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&files, 1, 2);
