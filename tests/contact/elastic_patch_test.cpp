@@ -32,6 +32,13 @@ std::vector<double> shifted(std::vector<double> g, double delta) {
 // Contact radius from the area of the cells in contact.
 double radius_of(const ElasticPatch& e) { return std::sqrt(e.contact_area_m2() / M_PI); }
 
+// Largest nodal difference of two solutions' pressures over b's peak pressure.
+double pressure_difference(const ElasticPatch& a, const ElasticPatch& b) {
+  double worst = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::fabs(a.pressure_Pa()[k] - b.pressure_Pa()[k]));
+  return worst / b.max_pressure_Pa();
+}
+
 }  // namespace
 
 // Johnson (1985) ch. 3: at the centre of a square of side 2a under uniform pressure p,
@@ -199,10 +206,7 @@ TEST(ElasticPatch, WarmStartSameAnswerFewerIterations) {
   std::printf("warm start: %d iterations, cold %d\n", w.iterations, c.iterations);
   EXPECT_LT(w.iterations, c.iterations);
   EXPECT_NEAR(warm.force_N() / cold.force_N(), 1.0, 1e-7);
-  double worst = 0;
-  for (std::size_t k = 0; k < warm.size(); ++k)
-    worst = std::max(worst, std::fabs(warm.pressure_Pa()[k] - cold.pressure_Pa()[k]));
-  EXPECT_LT(worst / cold.max_pressure_Pa(), 1e-5);
+  EXPECT_LT(pressure_difference(warm, cold), 1e-5);
 }
 
 // The benchmark's case (bench/contact_bench.cpp, BM_HertzWarm/256): 256^2 cells,
@@ -228,10 +232,7 @@ TEST(ElasticPatch, WarmResolveAfterOnePercentApproachIsQuick) {
   EXPECT_LT(w.residual, 1e-8);
   // Both exact for rigid gaps within 1e-8 delta' of g1: forces agree to ~1.5e-8 each.
   EXPECT_NEAR(warm.force_N() / cold.force_N(), 1.0, 5e-8);
-  double worst = 0;
-  for (std::size_t k = 0; k < warm.size(); ++k)
-    worst = std::max(worst, std::fabs(warm.pressure_Pa()[k] - cold.pressure_Pa()[k]));
-  EXPECT_LT(worst / cold.max_pressure_Pa(), 1e-5);
+  EXPECT_LT(pressure_difference(warm, cold), 1e-5);
 }
 
 // The warm start's prediction must be safe for any change of the gap, not only a
