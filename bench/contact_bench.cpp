@@ -78,6 +78,9 @@ void BM_HertzWarm(benchmark::State& state) {
   const auto g0 = c.at(kDelta), g1 = c.at(1.01 * kDelta);
   e.solve(g0, {});
   std::vector<double> start(e.pressure_Pa().begin(), e.pressure_Pa().end());
+  // Once untimed: the first solve on a sub-patch size plans its transforms (as the
+  // patch's own are planned at construction).
+  e.solve(g1, {});
   int iterations = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -106,6 +109,7 @@ void BM_FemtoPadWarm(benchmark::State& state) {
   hdisim::SurfaceLoads loads;
   c.surface->evaluate(near, {}, loads);
   const auto warm = c.contact.get()->state();
+  c.surface->evaluate(s.spacing_m, {}, loads);  // once untimed (plans the sub-patch)
   for (auto _ : state) {
     state.PauseTiming();
     c.contact.get()->restore(warm);

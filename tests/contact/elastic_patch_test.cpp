@@ -289,3 +289,66 @@ TEST(ElasticPatch, ForceSmoothInTheGap) {
   EXPECT_NEAR(s4 / s3, 1.0, 1e-3);
   EXPECT_NEAR(s3 / k_hertz, 1.0, 0.02);
 }
+
+// The windowed solve (SolveOptions::window): on a 128^2 patch, a sphere off-centre
+// (its contact 40 cells across, 12 cells from an edge) is solved on a sub-patch, cold
+// and warm after +1 % approach, to the whole patch's answer; a restart from the
+// saved pressure repeats it bit for bit.
+TEST(ElasticPatch, WindowedSolveGivesTheWholePatchAnswer) {
+  const std::size_t n = 128;
+  const double E = default_e_star(), delta = 10e-9, d = std::sqrt(kR * delta) / 20;
+  const auto g0 = sphere_gap(n, n, d, 32 * d, 80 * d, kR);
+  SolveOptions whole;
+  whole.window = false;
+  ElasticPatch win(n, n, d, d, E, kPlan), ref(n, n, d, d, E, kPlan), again(n, n, d, d, E, kPlan);
+  for (double approach : {delta, 1.01 * delta}) {
+    const auto g = shifted(g0, approach);
+    const std::vector<double> start(win.pressure_Pa().begin(), win.pressure_Pa().end());
+    const auto w = win.solve(g, SolveOptions{});
+    const auto r = ref.solve(g, whole);
+    ASSERT_TRUE(w.converged && r.converged);
+    std::printf("approach %.2f nm: windowed %d iterations on %zu cells, whole patch %d\n", approach * 1e9,
+                w.iterations, w.window_cells, r.iterations);
+    EXPECT_GT(w.window_cells, 0u);
+    EXPECT_LE(w.window_cells, n * n / 4);
+    EXPECT_EQ(r.window_cells, 0u);
+    EXPECT_LT(w.residual, 1e-8);
+    EXPECT_LE(w.iterations, r.iterations + 2);
+    EXPECT_NEAR(win.force_N() / ref.force_N(), 1.0, 5e-8);
+    EXPECT_LT(pressure_difference(win, ref), 1e-5);
+    again.set_pressure(start);
+    const auto a = again.solve(g, SolveOptions{});
+    EXPECT_EQ(a.iterations, w.iterations);
+    for (std::size_t k = 0; k < win.size(); ++k) {
+      ASSERT_EQ(again.pressure_Pa()[k], win.pressure_Pa()[k]) << k;
+      ASSERT_EQ(again.deflection_m()[k], win.deflection_m()[k]) << k;
+    }
+  }
+}
+
+// A warm start that points to the wrong place: one loaded cell under so much pressure
+// that its deflection opens the gap everywhere else. The first sub-patch is around
+// that cell only; its answer overlaps outside, the window is enlarged, and the solve
+// ends at the cold answer. At an iteration cap inside a sub-patch, the solve reports
+// it and continues from there.
+TEST(ElasticPatch, WindowEnlargedWhenTheContactLiesOutside) {
+  const std::size_t n = 128;
+  const double E = default_e_star(), delta = 10e-9, d = std::sqrt(kR * delta) / 20;
+  const auto g = shifted(sphere_gap(n, n, d, 64 * d, 64 * d, kR), delta);
+  ElasticPatch cold(n, n, d, d, E, kPlan), e(n, n, d, d, E, kPlan);
+  ASSERT_TRUE(cold.solve(g, SolveOptions{}).converged);
+  std::vector<double> spot(n * n, 0.0);
+  spot[64 * n + 64] = 1e3 * cold.max_pressure_Pa();
+  e.set_pressure(spot);
+  const auto capped = e.solve(g, SolveOptions{1e-8, 2});
+  EXPECT_FALSE(capped.converged);
+  EXPECT_EQ(capped.iterations, 2);
+  e.set_pressure(spot);
+  const auto rep = e.solve(g, SolveOptions{});
+  ASSERT_TRUE(rep.converged);
+  std::printf("misleading warm start: %d iterations, last on %zu cells\n", rep.iterations, rep.window_cells);
+  EXPECT_GT(rep.window_cells, 40u * 40u);  // the contact is 40 cells across
+  EXPECT_LT(rep.residual, 1e-8);
+  EXPECT_NEAR(e.force_N() / cold.force_N(), 1.0, 5e-8);
+  EXPECT_LT(pressure_difference(e, cold), 1e-5);
+}

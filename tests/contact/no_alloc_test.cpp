@@ -1,6 +1,6 @@
 // The influence-coefficient model's per-call path allocates nothing once its patch is
-// laid out: pressure() runs at every evaluation of the steady solver and every time
-// step of the dynamic one. Counts global operator new (which the plugin library
+// laid out and the sub-patches for its contact sizes are made: pressure() runs at
+// every evaluation of the steady solver and every time step of the dynamic one. Counts global operator new (which the plugin library
 // resolves to this executable's replacement) around the calls.
 #include <gtest/gtest.h>
 
@@ -51,6 +51,12 @@ TEST(ContactHotPath, WarmEvaluationsAllocateNothing) {
     };
     at(5e-9);
     ASSERT_TRUE(m->pressure(h, out, dp).converged);  // lays the patch out
+    // Once through the same changes: the solver makes the sub-patches (windows) for the
+    // contact sizes it meets once, and keeps them.
+    for (double delta : {5.05e-9, 4.95e-9}) {
+      at(delta);
+      ASSERT_TRUE(m->pressure(h, out, dp).converged);
+    }
     at(5.05e-9);
     const long before = hdisim::test::allocations.load();
     const auto rep = m->pressure(h, out, dp);

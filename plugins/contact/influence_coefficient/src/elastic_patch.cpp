@@ -107,7 +107,7 @@ std::vector<double> periodic_spectrum(std::size_t m0, std::size_t m1, double dx,
 
 ElasticPatch::ElasticPatch(std::size_t nx, std::size_t ny, double dx_m, double dy_m, double e_star_Pa,
                            FftPlanning planning, int threads)
-    : nx_(nx), ny_(ny), dx_(dx_m), dy_(dy_m), e_star_(e_star_Pa) {
+    : nx_(nx), ny_(ny), dx_(dx_m), dy_(dy_m), e_star_(e_star_Pa), planning_(planning), threads_(std::max(1, threads)) {
   if (nx == 0 || ny == 0 || !(dx_m > 0) || !(dy_m > 0) || !(e_star_Pa > 0))
     throw std::invalid_argument("ElasticPatch: needs cells (" + std::to_string(nx) + " x " + std::to_string(ny) +
                                 " given) of positive size and a positive modulus");
@@ -137,6 +137,7 @@ ElasticPatch::ElasticPatch(std::size_t nx, std::size_t ny, double dx_m, double d
   free_.assign(nx * ny, 0);
   cut_.assign(kSparseCuts, 0);
   cut_value_.assign(kSparseCuts, 0.0);
+  windows_.reserve(kWindowCache);
 }
 
 ElasticPatch::~ElasticPatch() = default;
@@ -201,10 +202,9 @@ bool ElasticPatch::predict(std::span<const double> gap0, double converged) {
 }
 
 SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions& opt) {
-  const std::size_t n = size();
-  if (gap0.size() != n)
+  if (gap0.size() != size())
     throw std::invalid_argument("ElasticPatch::solve: " + std::to_string(gap0.size()) + " gaps for " +
-                                std::to_string(n) + " cells");
+                                std::to_string(size()) + " cells");
   double interference = 0;
   for (double g : gap0) interference = std::max(interference, -g);
   if (interference == 0) {
@@ -213,6 +213,136 @@ SolveReport ElasticPatch::solve(std::span<const double> gap0, const SolveOptions
     std::fill(u_.begin(), u_.end(), 0.0);
     return {};
   }
+  SolveReport windowed;
+  if (opt.window && !is_window_ && solve_in_window(gap0, opt, interference, windowed)) return windowed;
+  // The whole patch, from where the window left off (if it was tried).
+  SolveOptions rest = opt;
+  rest.max_iterations = std::max(0, opt.max_iterations - windowed.iterations);
+  SolveReport rep = iterate(gap0, rest, interference);
+  rep.iterations += windowed.iterations;
+  return rep;
+}
+
+namespace {
+// The extent of a sub-patch covering n cells: the next of 4, 5, 6, 7 times a power of
+// two (few sizes, so few sub-patches and plans; each is a fast FFT size), or the
+// whole axis when that is not smaller.
+std::size_t window_extent(std::size_t n, std::size_t whole) {
+  for (std::size_t scale = 1;; scale *= 2)
+    for (std::size_t c : {4, 5, 6, 7})
+      if (c * scale >= n) return std::min(c * scale, whole);
+}
+}  // namespace
+
+struct ElasticPatch::Window {
+  std::unique_ptr<ElasticPatch> patch;
+  std::vector<double> gap;  // the rigid gap on its cells
+  std::size_t i0 = 0, j0 = 0;  // its first cell in the patch
+};
+
+ElasticPatch::Window* ElasticPatch::window_around(const Box& box) {
+  // A margin of 1/16 of the extent (at least 2 cells) for the contact to grow into.
+  const std::size_t bx = box.i1 - box.i0, by = box.j1 - box.j0;
+  const std::size_t wx = window_extent(bx + 2 * std::max<std::size_t>(2, bx / 16), nx_);
+  const std::size_t wy = window_extent(by + 2 * std::max<std::size_t>(2, by / 16), ny_);
+  if (double(wx) * double(wy) > kWindowShare * double(size())) return nullptr;
+  // The size follows from the box alone (not from which sub-patches exist), so that a
+  // solve repeats bit for bit from the same pressure whatever was solved before.
+  auto it = std::find_if(windows_.begin(), windows_.end(),
+                         [&](const auto& w) { return w->patch->nx_ == wx && w->patch->ny_ == wy; });
+  if (it == windows_.end()) {
+    if (windows_.size() == kWindowCache) windows_.pop_back();
+    // Planned at once: a sub-patch is made during a solve, where FFTW's `measure` would
+    // stall it (250 ms for a 12 x 112 one; 20 % slower transforms instead).
+    auto w = std::make_unique<Window>();
+    w->patch = std::make_unique<ElasticPatch>(wx, wy, dx_, dy_, e_star_, FftPlanning::estimate, threads_);
+    w->patch->is_window_ = true;
+    w->gap.assign(wx * wy, 0.0);
+    windows_.push_back(std::move(w));
+    it = windows_.end() - 1;
+  }
+  std::rotate(windows_.begin(), it, it + 1);
+  Window& w = *windows_.front();
+  // Centred on the box, inside the patch.
+  auto start = [](std::size_t lo, std::size_t hi, std::size_t extent, std::size_t whole) {
+    const long s = long(lo + hi) / 2 - long(extent) / 2;
+    return std::size_t(std::clamp(s, 0L, long(whole - extent)));
+  };
+  w.i0 = start(box.i0, box.i1, wx, nx_);
+  w.j0 = start(box.j0, box.j1, wy, ny_);
+  return &w;
+}
+
+bool ElasticPatch::solve_in_window(std::span<const double> gap0, const SolveOptions& opt, double interference,
+                                   SolveReport& rep) {
+  // Outside the cells that carry load or overlap, the pressure stays zero: the problem
+  // restricted to a sub-patch around them is the same problem (p = 0 outside gives no
+  // deflection from outside). It is solved there, from the warm start, to the same
+  // absolute tolerance; then the deflection of its answer on the whole patch checks
+  // the conditions everywhere. Violations outside (the contact grew out of it) enlarge
+  // the window; anything else (no convergence, rounding) is left to the whole patch.
+  const double tol = opt.tolerance * interference;  // m
+  Box box{nx_, 0, ny_, 0};
+  auto include = [&box](std::size_t i, std::size_t j) {
+    box.i0 = std::min(box.i0, i);
+    box.i1 = std::max(box.i1, i + 1);
+    box.j0 = std::min(box.j0, j);
+    box.j1 = std::max(box.j1, j + 1);
+  };
+  for (std::size_t j = 0; j < ny_; ++j)
+    for (std::size_t i = 0; i < nx_; ++i) {
+      const std::size_t k = j * nx_ + i;
+      if (p_[k] > 0 || gap0[k] + u_[k] < 0) include(i, j);
+    }
+  for (int attempt = 0; attempt < kWindowAttempts && box.i0 < box.i1; ++attempt) {
+    Window* w = window_around(box);
+    if (!w) return false;
+    ElasticPatch& sub = *w->patch;
+    const std::size_t wx = sub.nx_, wy = sub.ny_;
+    double sub_interference = 0;
+    for (std::size_t j = 0; j < wy; ++j)
+      for (std::size_t i = 0; i < wx; ++i) {
+        const std::size_t k = (w->j0 + j) * nx_ + w->i0 + i, s = j * wx + i;
+        sub.p_[s] = p_[k];
+        sub.u_[s] = u_[k];  // = K p on the sub-patch: p is zero outside it
+        w->gap[s] = gap0[k];
+        sub_interference = std::max(sub_interference, -gap0[k]);
+      }
+    SolveOptions sub_opt = opt;
+    sub_opt.tolerance = sub_interference > 0 ? tol / sub_interference : opt.tolerance;
+    sub_opt.max_iterations = std::max(0, opt.max_iterations - rep.iterations);
+    const SolveReport sr = sub.solve(w->gap, sub_opt);
+    rep.iterations += sr.iterations;
+    rep.window_cells = sub.size();
+    std::fill(p_.begin(), p_.end(), 0.0);
+    for (std::size_t j = 0; j < wy; ++j)
+      std::copy_n(sub.p_.data() + j * wx, wx, p_.data() + (w->j0 + j) * nx_ + w->i0);
+    deflect(p_, u_);
+    double violation = 0;
+    bool outside = false;
+    for (std::size_t j = 0; j < ny_; ++j)
+      for (std::size_t i = 0; i < nx_; ++i) {
+        const std::size_t k = j * nx_ + i;
+        const double g = gap0[k] + u_[k], v = p_[k] > 0 ? std::fabs(g) : -g;
+        violation = std::max(violation, v);
+        if (v >= tol && (i < w->i0 || i >= w->i0 + wx || j < w->j0 || j >= w->j0 + wy)) {
+          include(i, j);
+          outside = true;
+        }
+      }
+    rep.residual = violation / interference;
+    if (!sr.converged) {
+      rep.converged = rep.iterations < opt.max_iterations;  // at the cap: reported as such
+      return !rep.converged;
+    }
+    if (rep.residual < opt.tolerance) return true;
+    if (!outside) return false;
+  }
+  return false;
+}
+
+SolveReport ElasticPatch::iterate(std::span<const double> gap0, const SolveOptions& opt, double interference) {
+  const std::size_t n = size();
   // Projected, preconditioned conjugate gradient: Polonsky & Keer's scheme with the
   // preconditioner folded in. The free set is where the pressure may move: p > 0, or
   // p = 0 where the surfaces overlap and the preconditioned gradient would raise it.

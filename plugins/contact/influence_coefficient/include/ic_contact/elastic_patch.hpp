@@ -22,6 +22,9 @@ enum class FftPlanning { estimate, measure };
 struct SolveOptions {
   double tolerance = 1e-8;  // on SolveReport::residual
   int max_iterations = 500;
+  // Iterate on a sub-patch around the contact when that is well under the patch (the
+  // answer is checked, and finished if need be, on the whole patch).
+  bool window = true;
 };
 
 struct SolveReport {
@@ -31,6 +34,9 @@ struct SolveReport {
   // exact for a rigid gap changed by at most residual * interference.
   double residual = 0;
   bool converged = true;  // false: stopped at the iteration cap (or could not descend further)
+  // Cells of the sub-patch the iterations ran on (SolveOptions::window), 0 if they
+  // ended on the whole patch.
+  std::size_t window_cells = 0;
 };
 
 class ElasticPatch {
@@ -58,7 +64,7 @@ class ElasticPatch {
 
   // Solves p >= 0, g >= 0, p g = 0 with g = rigid_gap + K p (per cell), starting from
   // the pressure of the previous solve (the warm start; from a local estimate when
-  // that is zero). Allocates nothing.
+  // that is zero). Allocates nothing, but for a sub-patch of a size not met before.
   SolveReport solve(std::span<const double> rigid_gap_m, const SolveOptions& options);
 
   std::span<const double> pressure_Pa() const { return p_; }
@@ -77,13 +83,33 @@ class ElasticPatch {
   // rounding error of at most kSingle of their largest value; u is recomputed in
   // double when the violation comes within kRefresh of the accumulated bound.
   static constexpr double kSingle = 1e-6, kRefresh = 10;
+  // The windowed solve: the iterations run on a sub-patch (a patch of its own) of
+  // kWindowSizes-quantised extent around the loaded and overlapping cells, when it has
+  // at most kWindowShare of the cells; at most kWindowCache sub-patch sizes are kept,
+  // and kWindowAttempts enlargements tried when the answer violates the conditions
+  // outside. docs/physics/contact.md, "Windowed solve".
+  static constexpr double kWindowShare = 0.6;
+  static constexpr std::size_t kWindowCache = 4;
+  static constexpr int kWindowAttempts = 3;
   struct Fft;
+  struct Window;
+  struct Box {
+    std::size_t i0, i1, j0, j1;  // cells [i0, i1) x [j0, j1); empty when i0 >= i1
+  };
   void add_column(std::size_t k, double c);
   bool predict(std::span<const double> rigid_gap_m, double converged);  // improves the warm start before the iterations
+  SolveReport iterate(std::span<const double> rigid_gap_m, const SolveOptions& options, double interference);
+  bool solve_in_window(std::span<const double> rigid_gap_m, const SolveOptions& options, double interference,
+                       SolveReport& report);
+  Window* window_around(const Box& box);
 
   std::size_t nx_, ny_;
   double dx_, dy_, e_star_, self_compliance_ = 0;
+  FftPlanning planning_;
+  int threads_;
+  bool is_window_ = false;  // a sub-patch: iterates on itself only
   std::unique_ptr<Fft> fft_;
+  std::vector<std::unique_ptr<Window>> windows_;  // most recently used first
   std::vector<double> quadrant_;    // coefficients for offsets (di, dj) >= 0, at dj * nx + di (m/Pa)
   std::vector<double> kernel_hat_;  // their padded spectrum, normalised
   std::vector<float> kernel_hat_f_;  // the same in single precision
