@@ -214,8 +214,9 @@ TEST(ElasticPatch, WarmStartSameAnswerFewerIterations) {
 // warm start is scaled to the new approach before the iterations (the updates of the
 // deflection are convolved in single precision, the answer confirmed in double): 12
 // iterations measured (13 before the scaling; the cold solve 22); asserted at most
-// 14, a margin of 2 for rounding differences between FFTW's plans. The answer is the
-// cold solve's to the tolerance.
+// 14, a margin of 2 for rounding differences between FFTW's plans. The iterations run
+// on a 192^2 sub-patch (the contact is 160 cells across). The answer is the cold
+// solve's to the tolerance.
 TEST(ElasticPatch, WarmResolveAfterOnePercentApproachIsQuick) {
   const std::size_t n = 256;
   const double E = default_e_star(), delta = 10e-9, d = 3.2 * std::sqrt(kR * delta) / double(n);
@@ -229,6 +230,7 @@ TEST(ElasticPatch, WarmResolveAfterOnePercentApproachIsQuick) {
   std::printf("256^2 warm re-solve: %d iterations (cold %d), residual %.2e\n", w.iterations, c.iterations,
               w.residual);
   EXPECT_LE(w.iterations, 14);
+  EXPECT_EQ(w.window_cells, 192u * 192u);
   EXPECT_LT(w.residual, 1e-8);
   // Both exact for rigid gaps within 1e-8 delta' of g1: forces agree to ~1.5e-8 each.
   EXPECT_NEAR(warm.force_N() / cold.force_N(), 1.0, 5e-8);
