@@ -181,6 +181,8 @@ TEST(StudyFile, MalformedStudiesNameTheLine) {
   EXPECT_EQ(failure(header("metrics = [\"signals.x_m.peaks[a]\"]\n") + axis),
             "s.toml:3:12: error: [study] metrics: 'signals.x_m.peaks[a]' is not a metric path: names joined by '.' "
             "with [n] for list entries, e.g. fh_min_m, signals.off_track_m.peak_to_peak, signals.x_m.peaks[0].f_Hz");
+  EXPECT_EQ(failure(header() + axis + "[plot]\nsignals = [\"fh_min_m\", \"z m\"]\n"),
+            "s.toml:7:24: error: [plot] signals: 'z m' is not a column name of history.csv (e.g. fh_min_m)");
   EXPECT_EQ(failure(header() + "[set]\ngrid.nx = 97\n" + axis),
             "s.toml:4:6: error: [set] grid.nx is an axis of this study (s.toml:6:7): its values come from the axis");
   EXPECT_EQ(failure(header() + axis, false, {"grid.nx=97"}),

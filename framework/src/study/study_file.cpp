@@ -3,9 +3,10 @@
 // ([set], [[axis]], [[case]], [plot]) here, with the same diagnostics.
 #include <algorithm>
 #include <fstream>
+#include <cctype>
 #include <map>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "../config/diagnostics.hpp"
 #include "../config/section_validator.hpp"
@@ -23,6 +24,18 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kAuto = "auto";
+
+// The end of the identifier [A-Za-z_][A-Za-z0-9_]* starting at `at`, or npos. (By hand:
+// std::regex draws GCC 12 -Wmaybe-uninitialized false positives in the sanitizer build.)
+std::size_t identifier_end(std::string_view s, std::size_t at) {
+  auto head = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (at >= s.size() || !head(s[at])) return std::string_view::npos;
+  while (++at < s.size() && (head(s[at]) || std::isdigit(static_cast<unsigned char>(s[at])))) {
+  }
+  return at;
+}
+
+bool is_identifier(std::string_view s) { return identifier_end(s, 0) == s.size(); }
 
 const std::vector<std::string> kTopLevel = {"axis", "case", "plot", "set", "slurm", "study"};
 
@@ -161,9 +174,8 @@ struct Reader {
     only_keys(*t, "[plot]", {"signals"});
     if (const toml::node* s = t->get("signals")) {
       out.plot_signals = strings(*s, "[plot] signals");
-      static const std::regex name("[A-Za-z_][A-Za-z0-9_]*");
       for (const auto& e : *s->as_array())
-        if (!std::regex_match(e.as_string()->get(), name))
+        if (!is_identifier(e.as_string()->get()))
           diag.fail("plot.signals", e.source(), "[plot] signals: '" + e.as_string()->get() +
                                                     "' is not a column name of history.csv (e.g. fh_min_m)");
     }
@@ -389,8 +401,20 @@ std::vector<std::string> default_metrics(const std::string& command) {
 std::vector<std::string> default_plot_signals() { return {"fh_min_m", "contact_N", "down_track_m", "off_track_m"}; }
 
 std::string metric_path_problem(const std::string& path) {
-  static const std::regex grammar(R"([A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*|\[[0-9]+\])*)");
-  if (std::regex_match(path, grammar)) return "";
+  // identifier ('.' identifier | '[' digits ']')*
+  std::size_t at = identifier_end(path, 0);
+  while (at != std::string_view::npos && at < path.size()) {
+    if (path[at] == '.') {
+      at = identifier_end(path, at + 1);
+    } else if (path[at] == '[') {
+      std::size_t d = at + 1;
+      while (d < path.size() && std::isdigit(static_cast<unsigned char>(path[d]))) ++d;
+      at = d > at + 1 && d < path.size() && path[d] == ']' ? d + 1 : std::string_view::npos;
+    } else {
+      at = std::string_view::npos;
+    }
+  }
+  if (at == path.size()) return "";
   return "'" + path + "' is not a metric path: names joined by '.' with [n] for list entries, e.g. fh_min_m, "
          "signals.off_track_m.peak_to_peak, signals.x_m.peaks[0].f_Hz";
 }
