@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "hdisim/assembly/slider_case.hpp"
@@ -19,6 +20,13 @@ namespace {
 using hdisim::ic::ElasticPatch;
 
 constexpr double kR = 1e-3, kDelta = 10e-9, kEStar = 7.296e10;
+
+// FFTW planning from $HDISIM_FFT_PLANNING (`estimate`, the plugin's default, or
+// `measure`).
+hdisim::ic::FftPlanning planning() {
+  const char* p = std::getenv("HDISIM_FFT_PLANNING");
+  return p && std::string(p) == "measure" ? hdisim::ic::FftPlanning::measure : hdisim::ic::FftPlanning::estimate;
+}
 
 // FFT threads from $HDISIM_FFT_THREADS (default 1).
 int threads() {
@@ -47,7 +55,7 @@ struct Case {
 
 void BM_Deflect(benchmark::State& state) {
   const Case c(std::size_t(state.range(0)));
-  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, hdisim::ic::FftPlanning::measure, threads());
+  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, planning(), threads());
   std::vector<double> p(c.n * c.n, 1e6), u(c.n * c.n);
   for (auto _ : state) {
     e.deflect(p, u);
@@ -58,7 +66,7 @@ BENCHMARK(BM_Deflect)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 
 void BM_HertzCold(benchmark::State& state) {
   const Case c(std::size_t(state.range(0)));
-  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, hdisim::ic::FftPlanning::measure, threads());
+  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, planning(), threads());
   const auto g = c.at(kDelta);
   const std::vector<double> zero(c.n * c.n, 0.0);
   int iterations = 0;
@@ -74,7 +82,7 @@ BENCHMARK(BM_HertzCold)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 
 void BM_HertzWarm(benchmark::State& state) {
   const Case c(std::size_t(state.range(0)));
-  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, hdisim::ic::FftPlanning::measure, threads());
+  ElasticPatch e(c.n, c.n, c.d, c.d, kEStar, planning(), threads());
   const auto g0 = c.at(kDelta), g1 = c.at(1.01 * kDelta);
   e.solve(g0, {});
   std::vector<double> start(e.pressure_Pa().begin(), e.pressure_Pa().end());

@@ -72,9 +72,9 @@ class InfluenceCoefficient final : public InfluenceCoefficientContact {
         .range(0.0, 10.0);
     p.integer("patch_max_cells", 256, "Largest patch, in cells per direction (the cell is coarsened to fit)")
         .range(4, 4096);
-    p.string("fft_planning", "measure",
-             "FFTW planning: 'measure' times transform algorithms when a patch is laid out (faster solves), "
-             "'estimate' plans at once")
+    p.string("fft_planning", "estimate",
+             "FFTW planning: 'estimate' plans at once; 'measure' times transform algorithms when a patch is laid "
+             "out (0.1-1 s each; transforms 3-7 % faster: worth it only for many solves on few patches)")
         .choices({"measure", "estimate"});
     p.integer("fft_threads", 1, "Threads for each FFT (FFTW's own; docs/performance.md, \"Contact\")").range(1, 64);
     return p;

@@ -44,7 +44,7 @@ class ElasticPatch {
   // nx x ny cells of dx x dy (cell (i, j) is j*nx + i), combined modulus e_star; the
   // transforms on `threads` threads.
   ElasticPatch(std::size_t nx, std::size_t ny, double dx_m, double dy_m, double e_star_Pa,
-               FftPlanning planning = FftPlanning::measure, int threads = 1);
+               FftPlanning planning = FftPlanning::estimate, int threads = 1);
   ~ElasticPatch();
   ElasticPatch(const ElasticPatch&) = delete;
   ElasticPatch& operator=(const ElasticPatch&) = delete;

@@ -33,7 +33,7 @@ struct ModelOptions {
   double patch_gap_m = 1e-9;     // nodes closer than this (above the datum) are covered by a new patch
   double patch_margin = 0.25;    // a new patch extends this fraction of its extent beyond them
   std::size_t patch_max_cells = 256;  // per direction
-  FftPlanning planning = FftPlanning::measure;
+  FftPlanning planning = FftPlanning::estimate;
   int fft_threads = 1;
 };
 
