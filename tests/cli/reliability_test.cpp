@@ -22,14 +22,19 @@ fs::path write_file(const std::string& name, const std::string& text) {
   return kDir / name;
 }
 
+// An output folder of the running test's own: ctest runs the tests in parallel.
+fs::path out_dir() {
+  return kDir / "out" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 // `check`, `pressure` and `steady` refuse the config with the same message (the run
 // commands adding where their failure report is).
 void expect_refused(const fs::path& config, const std::string& message) {
   for (const std::string command : {"check", "pressure", "steady"}) {
-    const auto r = run({command, config.string(), "-o", (kDir / "out").string()});
+    const auto r = run({command, config.string(), "-o", out_dir().string()});
     EXPECT_EQ(r.exit_code, 1) << command;
     const std::string report =
-        command == "check" ? "" : "\n  failure report: " + (kDir / "out" / (command + "_failure.json")).string();
+        command == "check" ? "" : "\n  failure report: " + (out_dir() / (command + "_failure.json")).string();
     EXPECT_EQ(r.err, message + report + "\n") << command;
     EXPECT_EQ(r.out, "") << command;
   }
@@ -93,7 +98,7 @@ TEST(Reliability, SliderListsOfTheWrongLengthAreLocated) {
 TEST(Reliability, AGridTooBigForTheMemoryIsRefusedBeforeAllocating) {
   const auto config = write_file("huge.toml", "[grid]\nnx = 1000000\nny = 1000000\n");
   for (const char* command : {"check", "pressure", "geometry"}) {
-    const auto r = run({command, config.string(), "-o", (kDir / "out").string()});
+    const auto r = run({command, config.string(), "-o", out_dir().string()});
     EXPECT_EQ(r.exit_code, 1) << command;
     EXPECT_TRUE(std::regex_search(
         r.err, std::regex("^" + config.string() +

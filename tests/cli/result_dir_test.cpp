@@ -5,6 +5,9 @@
 // before anything runs.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -44,6 +47,34 @@ int stage(ResultDir& r, const std::vector<std::string>& files, const std::functi
     if (then) then();
     return 0;
   });
+}
+
+// Each process stages in a folder of its own (named by its id), so a second run into
+// the same folder does not take the first one's staged files; a staging folder whose
+// process no longer exists (a killed run) is removed by the next run of the command.
+TEST(ResultDir, StagingIsPerProcessAndKilledRunsAreCleanedUp) {
+  const auto dir = fresh_dir("staging");
+  fs::create_directories(dir);
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);  // reaped: its id names no process now
+  const pid_t parent = ::getppid();                // alive while this test runs
+  for (pid_t pid : {dead, parent}) {
+    fs::create_directories(dir / (".hdisim_frob_staging_" + std::to_string(pid)));
+    touch(dir / (".hdisim_frob_staging_" + std::to_string(pid)) / "frob.json");
+  }
+  fs::create_directories(dir / ".hdisim_frob_staging");  // an earlier version's name
+  fs::create_directories(dir / ".hdisim_other_staging_" / "x");  // not a staging name of this command
+  {
+    ResultDir r(dir, "frob", "-o x");
+    EXPECT_EQ(r.staging(), dir / (".hdisim_frob_staging_" + std::to_string(::getpid())));
+    EXPECT_EQ(stage(r, {"frob.json"}), 0);
+  }
+  EXPECT_EQ(names_in(dir), (std::set<std::string>{".hdisim_frob_files", ".hdisim_frob_staging_" + std::to_string(parent),
+                                                  ".hdisim_other_staging_", "frob.json"}));
+  EXPECT_TRUE(fs::exists(dir / (".hdisim_frob_staging_" + std::to_string(parent)) / "frob.json"));
+  fs::remove_all(dir);
 }
 
 TEST(ResultDir, SuccessPublishesTheStagedFilesAndNothingElse) {

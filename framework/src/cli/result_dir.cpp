@@ -1,5 +1,9 @@
 #include "hdisim/cli/result_dir.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <new>
@@ -81,6 +85,23 @@ namespace {
   throw ConfigError(origin.text + ": error: [output] dir: " + why, "", origin.line, origin.column, "output.dir");
 }
 
+// Staging folders of `command` left in `dir` by runs that were killed: those whose
+// process no longer exists (the name ends in its id), and this process id's own.
+void remove_stale_staging(const fs::path& dir, const std::string& command) {
+  const std::string prefix = ".hdisim_" + command + "_staging_";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string id = name.substr(prefix.size());
+    if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos || id.size() > 9) continue;
+    const pid_t pid = pid_t(std::stol(id));
+    if (pid == ::getpid() || (::kill(pid, 0) != 0 && errno == ESRCH)) stale.push_back(it->path());
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
+}
+
 void refuse_non_folder(const fs::path& dir, const ValueOrigin& origin) {
   std::error_code ec;
   const fs::file_status st = fs::status(dir, ec);
@@ -101,8 +122,11 @@ ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origi
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) refuse("cannot create the output folder '" + dir_.string() + "': " + ec.message());
-  staging_ = dir_ / (".hdisim_" + command_ + "_staging");
-  fs::remove_all(staging_, ec);  // left by a run that was killed
+  // One staging folder per process: two runs into the same folder do not take each
+  // other's (the later commit's files win).
+  remove_stale_staging(dir_, command_);
+  fs::remove_all(dir_ / (".hdisim_" + command_ + "_staging"), ec);  // the unnumbered name of earlier versions
+  staging_ = dir_ / (".hdisim_" + command_ + "_staging_" + std::to_string(::getpid()));
   if (!fs::create_directory(staging_, ec) || ec)
     refuse("cannot write in the output folder '" + dir_.string() + "': " + ec.message());
 }
