@@ -15,8 +15,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-restrict)
 endif()
 
-# Sanitizer build type: cmake -DCMAKE_BUILD_TYPE=Sanitize
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+# Sanitizer build type: cmake -DCMAKE_BUILD_TYPE=Sanitize. At -O1 with the sanitizers
+# GCC 12 reports -Wmaybe-uninitialized inside libstdc++'s std::regex (its NFA states'
+# std::function), a false positive of that combination that the Release build (-O2,
+# no sanitizers) does not show; the Release build keeps the warning.
+set(CMAKE_CXX_FLAGS_SANITIZE
+    "-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -Wno-maybe-uninitialized")
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_MODULE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
