@@ -34,6 +34,8 @@ std::string describe_type(fs::file_type t) {
 }
 
 std::string manifest_name(const std::string& command) { return ".hdisim_" + command + "_files"; }
+// A process's staging folder is this followed by its id.
+std::string staging_prefix(const std::string& command) { return ".hdisim_" + command + "_staging_"; }
 
 // A name from the manifest is only ever a plain file name inside the folder.
 bool plain_name(const std::string& s) {
@@ -88,7 +90,7 @@ namespace {
 // Staging folders of `command` left in `dir` by runs that were killed: those whose
 // process no longer exists (the name ends in its id), and this process id's own.
 void remove_stale_staging(const fs::path& dir, const std::string& command) {
-  const std::string prefix = ".hdisim_" + command + "_staging_";
+  const std::string prefix = staging_prefix(command);
   std::error_code ec;
   std::vector<fs::path> stale;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
@@ -126,7 +128,7 @@ ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origi
   // other's (the later commit's files win).
   remove_stale_staging(dir_, command_);
   fs::remove_all(dir_ / (".hdisim_" + command_ + "_staging"), ec);  // the unnumbered name of earlier versions
-  staging_ = dir_ / (".hdisim_" + command_ + "_staging_" + std::to_string(::getpid()));
+  staging_ = dir_ / (staging_prefix(command_) + std::to_string(::getpid()));
   if (!fs::create_directory(staging_, ec) || ec)
     refuse("cannot write in the output folder '" + dir_.string() + "': " + ec.message());
 }

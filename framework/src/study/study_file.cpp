@@ -2,8 +2,8 @@
 // ([study], [slurm]) against a ParamList by the config checker itself, the others
 // ([set], [[axis]], [[case]], [plot]) here, with the same diagnostics.
 #include <algorithm>
-#include <fstream>
 #include <cctype>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string_view>

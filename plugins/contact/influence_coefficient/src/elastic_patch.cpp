@@ -107,7 +107,7 @@ std::vector<double> periodic_spectrum(std::size_t m0, std::size_t m1, double dx,
 
 ElasticPatch::ElasticPatch(std::size_t nx, std::size_t ny, double dx_m, double dy_m, double e_star_Pa,
                            FftPlanning planning, int threads)
-    : nx_(nx), ny_(ny), dx_(dx_m), dy_(dy_m), e_star_(e_star_Pa), planning_(planning), threads_(std::max(1, threads)) {
+    : nx_(nx), ny_(ny), dx_(dx_m), dy_(dy_m), e_star_(e_star_Pa), threads_(std::max(1, threads)) {
   if (nx == 0 || ny == 0 || !(dx_m > 0) || !(dy_m > 0) || !(e_star_Pa > 0))
     throw std::invalid_argument("ElasticPatch: needs cells (" + std::to_string(nx) + " x " + std::to_string(ny) +
                                 " given) of positive size and a positive modulus");
@@ -190,8 +190,8 @@ bool ElasticPatch::predict(std::span<const double> gap0, double converged) {
   for (std::size_t k = 0; k < n; ++k) {
     const double g1 = gap0[k] + u_[k], gs = gap0[k] + s * u_[k];
     const bool loaded = p_[k] > 0;
-    before = std::max(before, loaded ? std::fabs(g1) : -g1);
-    after = std::max(after, loaded ? std::fabs(gs) : -gs);
+    before = std::max(before, cell_violation(loaded, g1));
+    after = std::max(after, cell_violation(loaded, gs));
   }
   if (before < converged || !(after < before)) return false;
   for (std::size_t k = 0; k < n; ++k) {
@@ -237,15 +237,14 @@ std::size_t window_extent(std::size_t n, std::size_t whole) {
 struct ElasticPatch::Window {
   std::unique_ptr<ElasticPatch> patch;
   std::vector<double> gap;  // the rigid gap on its cells
-  std::size_t i0 = 0, j0 = 0;  // its first cell in the patch
 };
 
-ElasticPatch::Window* ElasticPatch::window_around(const Box& box) {
+ElasticPatch::Placed ElasticPatch::window_around(const Box& box) {
   // A margin of 1/16 of the extent (at least 2 cells) for the contact to grow into.
   const std::size_t bx = box.i1 - box.i0, by = box.j1 - box.j0;
   const std::size_t wx = window_extent(bx + 2 * std::max<std::size_t>(2, bx / 16), nx_);
   const std::size_t wy = window_extent(by + 2 * std::max<std::size_t>(2, by / 16), ny_);
-  if (double(wx) * double(wy) > kWindowShare * double(size())) return nullptr;
+  if (double(wx) * double(wy) > kWindowShare * double(size())) return {nullptr, 0, 0};
   // The size follows from the box alone (not from which sub-patches exist), so that a
   // solve repeats bit for bit from the same pressure whatever was solved before.
   auto it = std::find_if(windows_.begin(), windows_.end(),
@@ -262,15 +261,12 @@ ElasticPatch::Window* ElasticPatch::window_around(const Box& box) {
     it = windows_.end() - 1;
   }
   std::rotate(windows_.begin(), it, it + 1);
-  Window& w = *windows_.front();
   // Centred on the box, inside the patch.
   auto start = [](std::size_t lo, std::size_t hi, std::size_t extent, std::size_t whole) {
     const long s = long(lo + hi) / 2 - long(extent) / 2;
     return std::size_t(std::clamp(s, 0L, long(whole - extent)));
   };
-  w.i0 = start(box.i0, box.i1, wx, nx_);
-  w.j0 = start(box.j0, box.j1, wy, ny_);
-  return &w;
+  return {windows_.front().get(), start(box.i0, box.i1, wx, nx_), start(box.j0, box.j1, wy, ny_)};
 }
 
 bool ElasticPatch::solve_in_window(std::span<const double> gap0, const SolveOptions& opt, double interference,
@@ -295,45 +291,47 @@ bool ElasticPatch::solve_in_window(std::span<const double> gap0, const SolveOpti
       if (p_[k] > 0 || gap0[k] + u_[k] < 0) include(i, j);
     }
   for (int attempt = 0; attempt < kWindowAttempts && box.i0 < box.i1; ++attempt) {
-    Window* w = window_around(box);
-    if (!w) return false;
-    ElasticPatch& sub = *w->patch;
+    const Placed at = window_around(box);
+    if (!at.window) return false;
+    ElasticPatch& sub = *at.window->patch;
+    std::vector<double>& sub_gap = at.window->gap;
     const std::size_t wx = sub.nx_, wy = sub.ny_;
     double sub_interference = 0;
     for (std::size_t j = 0; j < wy; ++j)
       for (std::size_t i = 0; i < wx; ++i) {
-        const std::size_t k = (w->j0 + j) * nx_ + w->i0 + i, s = j * wx + i;
+        const std::size_t k = (at.j0 + j) * nx_ + at.i0 + i, s = j * wx + i;
         sub.p_[s] = p_[k];
         sub.u_[s] = u_[k];  // = K p on the sub-patch: p is zero outside it
-        w->gap[s] = gap0[k];
+        sub_gap[s] = gap0[k];
         sub_interference = std::max(sub_interference, -gap0[k]);
       }
     SolveOptions sub_opt = opt;
     sub_opt.tolerance = sub_interference > 0 ? tol / sub_interference : opt.tolerance;
     sub_opt.max_iterations = std::max(0, opt.max_iterations - rep.iterations);
-    const SolveReport sr = sub.solve(w->gap, sub_opt);
+    const SolveReport sr = sub.solve(sub_gap, sub_opt);
     rep.iterations += sr.iterations;
     rep.window_cells = sub.size();
     std::fill(p_.begin(), p_.end(), 0.0);
     for (std::size_t j = 0; j < wy; ++j)
-      std::copy_n(sub.p_.data() + j * wx, wx, p_.data() + (w->j0 + j) * nx_ + w->i0);
+      std::copy_n(sub.p_.data() + j * wx, wx, p_.data() + (at.j0 + j) * nx_ + at.i0);
     deflect(p_, u_);
-    double violation = 0;
+    double worst = 0;
     bool outside = false;
     for (std::size_t j = 0; j < ny_; ++j)
       for (std::size_t i = 0; i < nx_; ++i) {
         const std::size_t k = j * nx_ + i;
-        const double g = gap0[k] + u_[k], v = p_[k] > 0 ? std::fabs(g) : -g;
-        violation = std::max(violation, v);
-        if (v >= tol && (i < w->i0 || i >= w->i0 + wx || j < w->j0 || j >= w->j0 + wy)) {
+        const double v = cell_violation(p_[k] > 0, gap0[k] + u_[k]);
+        worst = std::max(worst, v);
+        if (v >= tol && (i < at.i0 || i >= at.i0 + wx || j < at.j0 || j >= at.j0 + wy)) {
           include(i, j);
           outside = true;
         }
       }
-    rep.residual = violation / interference;
+    rep.residual = worst / interference;
     if (!sr.converged) {
-      rep.converged = rep.iterations < opt.max_iterations;  // at the cap: reported as such
-      return !rep.converged;
+      if (rep.iterations < opt.max_iterations) return false;  // could not descend: the whole patch goes on
+      rep.converged = false;  // at the iteration cap: reported as such
+      return true;
     }
     if (rep.residual < opt.tolerance) return true;
     if (!outside) return false;
@@ -368,7 +366,7 @@ SolveReport ElasticPatch::iterate(std::span<const double> gap0, const SolveOptio
       const double g = gap0[k] + u_[k];
       g_[k] = g;
       const bool loaded = p_[k] > 0;
-      violation = std::max(violation, loaded ? std::fabs(g) : -g);
+      violation = std::max(violation, cell_violation(loaded, g));
       const double f = loaded || g < 0 ? 1.0 : 0.0;
       changes += f != free_[k];
       free_[k] = f;

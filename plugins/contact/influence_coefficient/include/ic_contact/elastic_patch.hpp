@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -83,11 +84,11 @@ class ElasticPatch {
   // rounding error of at most kSingle of their largest value; u is recomputed in
   // double when the violation comes within kRefresh of the accumulated bound.
   static constexpr double kSingle = 1e-6, kRefresh = 10;
-  // The windowed solve: the iterations run on a sub-patch (a patch of its own) of
-  // kWindowSizes-quantised extent around the loaded and overlapping cells, when it has
-  // at most kWindowShare of the cells; at most kWindowCache sub-patch sizes are kept,
-  // and kWindowAttempts enlargements tried when the answer violates the conditions
-  // outside. docs/physics/contact.md, "Windowed solve".
+  // The windowed solve: the iterations run on a sub-patch (a patch of its own) around
+  // the loaded and overlapping cells, when it has at most kWindowShare of the cells;
+  // at most kWindowCache sub-patch sizes are kept, and kWindowAttempts enlargements
+  // tried when the answer violates the conditions outside. docs/physics/contact.md,
+  // "Windowed solve".
   static constexpr double kWindowShare = 0.6;
   static constexpr std::size_t kWindowCache = 4;
   static constexpr int kWindowAttempts = 3;
@@ -96,17 +97,23 @@ class ElasticPatch {
   struct Box {
     std::size_t i0, i1, j0, j1;  // cells [i0, i1) x [j0, j1); empty when i0 >= i1
   };
+  struct Placed {  // a sub-patch and its first cell in the patch
+    Window* window;
+    std::size_t i0, j0;
+  };
+  // The violation of the contact conditions at a cell of gap g: |g| if it carries
+  // load, else the overlap -g (negative where the surfaces are apart).
+  static double cell_violation(bool loaded, double g) { return loaded ? std::fabs(g) : -g; }
   void add_column(std::size_t k, double c);
   bool predict(std::span<const double> rigid_gap_m, double converged);  // improves the warm start before the iterations
   SolveReport iterate(std::span<const double> rigid_gap_m, const SolveOptions& options, double interference);
   bool solve_in_window(std::span<const double> rigid_gap_m, const SolveOptions& options, double interference,
                        SolveReport& report);
-  Window* window_around(const Box& box);
+  Placed window_around(const Box& box);  // window nullptr: not worth it
 
   std::size_t nx_, ny_;
   double dx_, dy_, e_star_, self_compliance_ = 0;
-  FftPlanning planning_;
-  int threads_;
+  int threads_;  // for the sub-patches' transforms
   bool is_window_ = false;  // a sub-patch: iterates on itself only
   std::unique_ptr<Fft> fft_;
   std::vector<std::unique_ptr<Window>> windows_;  // most recently used first
