@@ -8,6 +8,7 @@
   plot.py overlay --run LABEL RUN_DIR [--run ...] [RUN_DIR ...] --signal fh_min_m [--signal ...] --out cmp.png
                  [--no-spectra]
   plot.py track track.csv spectrum.csv --out track.png [--speed-m-s U] [--title T]
+  plot.py modes film_coefficients.csv modes.json --out modes.png
 
 Field files are long-format CSV (x_m, y_m, columns...) on a tensor grid, written by
 hdisim's io::write_field_csv; the grid may be non-uniform, so maps use pcolormesh
@@ -296,6 +297,57 @@ def lines(args):
     fig.savefig(args.out)
 
 
+def modes(args):
+    """hdisim modes: the film's stiffness (top) and damping (middle) against frequency
+    for z, pitch and roll about the mass centre, with the modes' frequencies marked, and
+    the modes' damping ratios against frequency (bottom)."""
+    import json
+    cols = read_csv(args.film)
+    with open(args.modes) as fh:
+        result = json.load(fh)
+    f = cols["f_Hz"]
+    fig = plt.figure(figsize=(12, 8.5), dpi=110)
+    grid = fig.add_gridspec(3, 3)
+    diag = [("z", "K_z_z_N_m", "N/m", "C_z_z_N_s_m", "N s/m"),
+            ("pitch", "K_pitch_pitch_N_m_rad", "N m/rad", "C_pitch_pitch_N_m_s_rad", "N m s/rad"),
+            ("roll", "K_roll_roll_N_m_rad", "N m/rad", "C_roll_roll_N_m_s_rad", "N m s/rad")]
+    mode_f = [m["frequency_Hz"] for m in result["modes"]]
+    for k, (dof, kc, ku, cc, cu) in enumerate(diag):
+        for row, (col, unit, what) in enumerate(((kc, ku, "stiffness"), (cc, cu, "damping"))):
+            ax = fig.add_subplot(grid[row, k])
+            if col in cols:
+                ax.plot(f, cols[col], lw=1.4)
+                if row == 1:
+                    c = np.asarray(cols[col])
+                    lin = max(np.min(np.abs(c[c != 0])) if np.any(c != 0) else 1e-30, 1e-6 * np.max(np.abs(c)))
+                    ax.set_yscale("symlog", linthresh=lin)
+                    ax.axhline(0, color="k", lw=0.6)
+            for fm in mode_f:
+                ax.axvline(fm, color="tab:red", lw=0.7, alpha=0.5)
+            ax.set_xscale("log")
+            ax.grid(True, which="both", alpha=0.25)
+            ax.set_title(f"film {what}, {dof} ({unit})", fontsize=9)
+            if row == 1:
+                ax.set_xlabel("frequency (Hz)")
+    ax = fig.add_subplot(grid[2, :])
+    for m in result["modes"]:
+        colour = "tab:blue" if m["stable"] else "tab:red"
+        ax.scatter([m["frequency_Hz"]], [m["damping_ratio"]], color=colour, s=30, zorder=3)
+        ax.annotate(m["name"], (m["frequency_Hz"], m["damping_ratio"]), textcoords="offset points", xytext=(4, 4),
+                    fontsize=8)
+    ax.axhline(0, color="k", lw=0.8)
+    ax.set_xscale("log")
+    lo, hi = result["band_Hz"]
+    ax.set_xlim(lo, hi)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("damping ratio")
+    ax.grid(True, which="both", alpha=0.25)
+    ax.set_title(result["verdict"], fontsize=9)
+    fig.suptitle(f"modes about the {result['state']} state: fh_min {result['fh_min_m'] * 1e9:.3f} nm")
+    fig.tight_layout()
+    fig.savefig(args.out)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -343,6 +395,11 @@ def main():
     t.add_argument("--speed-m-s", dest="speed_m_s", type=float, default=0.0)
     t.add_argument("--fmax-kHz", dest="fmax_kHz", type=float, default=0.0)
     t.set_defaults(run=track)
+    m = sub.add_parser("modes")
+    m.add_argument("film", help="film_coefficients.csv")
+    m.add_argument("modes", help="modes.json")
+    m.add_argument("--out", required=True)
+    m.set_defaults(run=modes)
     args = p.parse_args()
     args.run(args)
 

@@ -34,7 +34,7 @@ fs::path write_config(const fs::path& dir, double t_end_s, const std::string& ex
                       << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
                       << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
                       << "[dynamics]\ndt_s = 1e-7\nt_end_s = " << t_end_s << "\nstart_fh_offset_m = 1e-9\n"
-                      << "newmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
+                      << "integrator = \"newmark\"\nnewmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
                       << "checkpoint_every_s = 0.2\nprogress = false\n"
                       << "[output]\nplots = false\n"
                       << extra;

@@ -45,6 +45,7 @@ rpm = 10000.0
 radius_m = 0.0229
 [dynamics]
 dt_s = 1e-7
+integrator = "newmark"
 newmark_gamma = 0.6
 newmark_beta = 0.3025
 )";

@@ -15,7 +15,8 @@ namespace {
 
 // A flat slider with the mass centre at the load point's height (so that the load
 // point's in-plane springs do not couple x and y to pitch and roll) unless `coupled`.
-std::string config(double kz, double cz, double kx, double mass, double dt, bool coupled = false) {
+std::string config(double kz, double cz, double kx, double mass, double dt, bool coupled = false,
+                   const std::string& integrator = "spectral_radius = 1.0") {
   char buf[2048];
   std::snprintf(buf, sizeof buf, R"(
 [slider]
@@ -37,16 +38,20 @@ roll_stiffness_N_m_rad = 1e-4
 yaw_stiffness_N_m_rad = 1e-4
 [dynamics]
 air_bearing = false
-force_tolerance = 1e-12   # exact coupling: these tests measure Newmark itself
 start = "attitude"
 dt_s = %.17g
 t_end_s = 1e-2
+%s
 [attitude]
 fh_m = 100e-9
 pitch_rad = 0.0
 roll_rad = 0.0
 )",
-                mass, coupled ? "" : "mass_centre_m = [0.425e-3, 0.0, 0.23e-3]", kz, cz, kx, kx, dt);
+                mass, coupled ? "" : "mass_centre_m = [0.425e-3, 0.0, 0.23e-3]", kz, cz, kx, kx, dt,
+                (integrator.find("force_tolerance") == std::string::npos
+                     ? integrator + "\nforce_tolerance = 1e-12   # exact coupling: these tests measure the integrator itself"
+                     : integrator)
+                    .c_str());
   return buf;
 }
 
@@ -98,8 +103,8 @@ TEST(SuspensionAlone, VerticalFrequencyAndDampingMatchTheClosedForm) {
 }
 
 TEST(SuspensionAlone, EnergyIsConservedWithoutDamping) {
-  // Average-acceleration Newmark conserves the energy of a linear undamped system:
-  // over 200 periods the total energy stays within 1e-9 of its initial value.
+  // Generalized-alpha with rho_inf = 1 (average acceleration) conserves the energy of a
+  // linear undamped system: over 200 periods it stays within 1e-9 of its initial value.
   const double m = 1e-6, k = 1e3, dt = 2e-6;
   Vec6 q0 = at_rest();
   q0[0] += 1e-9;
@@ -120,19 +125,67 @@ TEST(SuspensionAlone, EnergyIsConservedWithoutDamping) {
   EXPECT_LT(worst, 1e-9);
 }
 
-TEST(SuspensionAlone, NewmarkConvergesAtSecondOrderInTheStep) {
+// Second order in the step: average-acceleration Newmark, and generalized-alpha
+// with numerical damping (rho_inf = 0.6): the error falls 4 times per halving.
+void expect_second_order(const std::string& integrator) {
   const double m = 1e-6, k = 1e3, w = std::sqrt(k / m), T = 1e-3;
   auto error = [&](double dt) {
     Vec6 q0 = at_rest();
     q0[0] += 1e-9;
-    Bench r(config(k, 0.0, 1e3, m, dt), q0, {}, at_rest());
+    Bench r(config(k, 0.0, 1e3, m, dt, false, integrator), q0, {}, at_rest());
     const long n = std::lround(T / dt);
     for (long i = 0; i < n; ++i) EXPECT_TRUE(r.stepper.advance());
     return std::abs(r.stepper.state().q[0] - at_rest()[0] - 1e-9 * std::cos(w * T));
   };
   const double e1 = error(1e-6), e2 = error(5e-7), e3 = error(2.5e-7);
+  std::printf("%s: errors %.3e %.3e %.3e m, orders %.3f %.3f\n", integrator.c_str(), e1, e2, e3, std::log2(e1 / e2),
+              std::log2(e2 / e3));
   EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.05);
   EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.05);
+}
+
+TEST(SuspensionAlone, NewmarkConvergesAtSecondOrderInTheStep) {
+  expect_second_order("integrator = \"newmark\"\nnewmark_beta = 0.25\nnewmark_gamma = 0.5");
+}
+
+TEST(SuspensionAlone, GeneralizedAlphaConvergesAtSecondOrderInTheStep) {
+  expect_second_order("spectral_radius = 0.6");
+}
+
+// The system shall damp, with generalized-alpha, a mode the step does not resolve
+// (omega dt = 1e3) by the spectral radius rho_inf per step (Chung & Hulbert 1993: all
+// three roots of the amplification matrix tend to -rho_inf there, measured between
+// steps 100 and 300), and keep one it resolves (omega dt = 0.05) to O((omega dt)^3)
+// per cycle.
+TEST(SuspensionAlone, GeneralizedAlphaDampsOnlyTheUnresolvedFrequencies) {
+  const double m = 1e-6, rho = 0.6;
+  // Amplitude (energy norm) after each of `marks` steps.
+  auto amplitudes = [&](double k, double dt, std::vector<int> marks) {
+    Vec6 q0 = at_rest();
+    q0[0] += 1e-9;
+    // The stiff spring's forces are ~1e5 N: a coupling tolerance their rounding can meet.
+    Bench r(config(k, 0.0, 1e3, m, dt, false, "spectral_radius = 0.6\nforce_tolerance = 0.1"), q0, {}, at_rest());
+    std::vector<double> out;
+    int done = 0;
+    for (int mark : marks) {
+      for (; done < mark; ++done) EXPECT_TRUE(r.stepper.advance()) << r.stepper.failure();
+      const auto& s = r.stepper.state();
+      const double w = std::sqrt(k / m), z = s.q[0] - at_rest()[0];
+      out.push_back(std::hypot(z, s.v[0] / w));
+    }
+    return out;
+  };
+  const double w_hi = 1e3 / 1e-7;
+  const auto a = amplitudes(m * w_hi * w_hi, 1e-7, {100, 300});
+  const double per_step = std::pow(a[1] / a[0], 1.0 / 200);
+  std::printf("rho_inf %.2f: amplitude per step at omega dt 1e3: %.4f\n", rho, per_step);
+  EXPECT_NEAR(per_step, rho, 0.005);
+  const double w_lo = 0.05 / 1e-7;
+  const auto b = amplitudes(m * w_lo * w_lo, 1e-7, {1257});  // 10 periods
+  const double per_cycle = std::pow(b[0] / 1e-9, 0.1);
+  std::printf("  amplitude per cycle at omega dt 0.05: %.7f\n", per_cycle);
+  EXPECT_GT(per_cycle, 1 - 1e-4);
+  EXPECT_LT(per_cycle, 1.0);
 }
 
 TEST(SuspensionAlone, CoupledInPlaneAndPitchModesMatchTheEigenvalues) {

@@ -13,6 +13,7 @@
 #include "hdisim/core/air.hpp"
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/disk_velocity.hpp"
+#include "hdisim/core/modes_options.hpp"
 #include "hdisim/core/slider.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/geometry/grid_builder.hpp"
@@ -150,6 +151,37 @@ void check_bearing(const RunConfig& config) {
                 " m (largest spacing " + num(h_max) + " m)");
 }
 
+// [modes]: the degree-of-freedom list and the band (ModesOptions::from's checks, at
+// the line that wrote them).
+void check_modes(const RunConfig& config) {
+  const Params& p = config.section("modes");
+  try {
+    parse_dofs(p.string("dofs"));
+  } catch (const std::invalid_argument& e) {
+    fail_at(config, "modes.dofs", e.what());
+  }
+  if (!(p.real("f_max_Hz") > p.real("f_min_Hz")))
+    fail_at(config, "modes.f_max_Hz",
+            "[modes] f_max_Hz: expected more than f_min_Hz (" + num(p.real("f_min_Hz")) + " Hz), got " +
+                num(p.real("f_max_Hz")) + " Hz");
+}
+
+// [dynamics]: the Newmark keys act only with integrator = "newmark"; written with the
+// default generalized-alpha they would be ignored, silently changing a run.
+void check_integrator(const RunConfig& config) {
+  const std::string integrator = config.section("dynamics").string("integrator");
+  for (const char* key : {"dynamics.newmark_beta", "dynamics.newmark_gamma"})
+    if (integrator != "newmark" && config.origins.count(key))
+      fail_at(config, key,
+              std::string("[dynamics] ") + (key + 9) + ": applies with integrator = \"newmark\" only, and the "
+              "integrator is \"" + integrator + "\"; set [dynamics] integrator = \"newmark\" to use it, or "
+              "spectral_radius for generalized-alpha's numerical damping");
+  if (integrator == "newmark" && config.origins.count("dynamics.spectral_radius"))
+    fail_at(config, "dynamics.spectral_radius",
+            "[dynamics] spectral_radius: applies with integrator = \"generalized_alpha\" only, and the integrator "
+            "is \"newmark\" (its damping is newmark_gamma)");
+}
+
 double meminfo_available_bytes() {
   std::ifstream in("/proc/meminfo");
   for (std::string key; in >> key;) {
@@ -192,6 +224,8 @@ void check_case_inputs(const RunConfig& config) {
   check_files(config);
   check_grid(config);
   check_bearing(config);
+  check_modes(config);
+  check_integrator(config);
 }
 
 }  // namespace hdisim

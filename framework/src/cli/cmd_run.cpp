@@ -176,7 +176,12 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   }
   const DynamicsOptions& o = setup.dynamics;
   io::Json settings;
-  settings.set("t_end_s", o.t_end_s).set("dt_s", o.dt_s).set("newmark_beta", o.beta).set("newmark_gamma", o.gamma)
+  settings.set("t_end_s", o.t_end_s).set("dt_s", o.dt_s).set("integrator", o.integrator);
+  if (o.integrator == "newmark")
+    settings.set("newmark_beta", o.beta).set("newmark_gamma", o.gamma);
+  else
+    settings.set("spectral_radius", o.spectral_radius);
+  settings.set("film_scheme", o.film_scheme).set("step_error_tolerance_m", o.step_error_tolerance_m)
       .set("force_tolerance", o.force_tolerance).set("start", o.start).set("start_in_plane", o.start_in_plane)
       .set("start_fh_offset_m", o.start_fh_offset_m).set("output_every", o.output_every)
       .set("slip_model", c.slip.name).set("contact_model", c.contact ? c.contact.name : "none")
@@ -197,7 +202,7 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   if (r.started_from_steady)
     j.set("steady_attitude", io::Json().set("fh_m", r.steady_attitude.fh_m).set("pitch_rad", r.steady_attitude.pitch_rad)
                                  .set("roll_rad", r.steady_attitude.roll_rad));
-  j.set("steps", s.step).set("steps_cut", s.steps_cut).set("substeps", s.substeps)
+  j.set("steps", s.step).set("steps_cut", s.steps_cut).set("steps_refined", s.steps_refined).set("substeps", s.substeps)
       .set("coupling_iterations", s.coupling_iterations).set("reynolds_iterations", s.reynolds_iterations)
       .set("wall_s", r.wall_s).set("wall_per_step_s", steps_here > 0 ? r.wall_s / double(steps_here) : 0.0)
       .set("history", "history.csv").set("spectra", "spectra.csv").set("signals", signals);
@@ -216,12 +221,12 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   };
   char line[1024];
   std::snprintf(line, sizeof line,
-                "run %s at t = %.4g ms (%ld steps of %.3g s, %ld cut, %.1f s, %.3g ms/step)\n"
+                "run %s at t = %.4g ms (%ld steps of %.3g s, %ld cut, %ld refined, %ld sub-steps, %.1f s, %.3g ms/step)\n"
                 "  minimum spacing: mean %.3f nm, peak-to-peak %.3f nm\n"
                 "  contact force: mean %.4g mN, peak-to-peak %.4g mN\n"
                 "  down-track: peak-to-peak %.4g nm, off-track: peak-to-peak %.4g nm\n",
                 r.completed ? "completed" : (r.interrupted ? "INTERRUPTED" : "stopped"), s.t_s * 1e3, s.step, o.dt_s,
-                s.steps_cut, r.wall_s, steps_here > 0 ? 1e3 * r.wall_s / double(steps_here) : 0.0,
+                s.steps_cut, s.steps_refined, s.substeps, r.wall_s, steps_here > 0 ? 1e3 * r.wall_s / double(steps_here) : 0.0,
                 sig("fh_min_m", "mean") * 1e9, sig("fh_min_m", "peak_to_peak") * 1e9, sig("contact_N", "mean") * 1e3,
                 sig("contact_N", "peak_to_peak") * 1e3, sig("down_track_m", "peak_to_peak") * 1e9,
                 sig("off_track_m", "peak_to_peak") * 1e9);

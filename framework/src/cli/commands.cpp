@@ -27,6 +27,7 @@
   X(pressure)                  \
   X(steady)                    \
   X(run)                       \
+  X(modes)                     \
   X(study)                     \
   X(compare)                   \
   X(geometry)                  \

@@ -40,8 +40,9 @@ std::string toml_string(const std::string& s) {
 }
 }  // namespace
 
-RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry) {
+RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry, const std::vector<std::string>& extra) {
   std::vector<std::string> overrides = args.values("set");
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
   const auto dir = args.value("output");
   if (dir) overrides.push_back("output.dir=" + toml_string(*dir));
   RunConfig config = load_config(args.positional(0), overrides, registry);

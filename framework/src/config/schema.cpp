@@ -6,6 +6,7 @@
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/disk_velocity.hpp"
 #include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/core/modes_options.hpp"
 #include "hdisim/core/slider.hpp"
 #include "hdisim/geometry/grid_builder.hpp"
 #include "hdisim/plugin.hpp"
@@ -29,6 +30,8 @@ const std::vector<FrameworkSection>& framework_sections() {
        &SteadyOptions::params},
       {"dynamics", "Six-DOF time integration of `hdisim run`: step, Newmark parameters, initial state, output.",
        &DynamicsOptions::params},
+      {"modes", "Modal analysis of `hdisim modes`: band, degrees of freedom, state linearised about.",
+       &ModesOptions::params},
       {"output", "Where results go.", &OutputSpec::params},
   };
   return sections;

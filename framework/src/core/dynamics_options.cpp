@@ -11,11 +11,34 @@ ParamList DynamicsOptions::params() {
          "Nominal time step, and the sampling interval of history.csv (a struggling step is cut into "
          "halves and grown back, but rows stay on this grid).")
       .positive();
-  p.real("newmark_beta", 0.25, "1", "Newmark beta (0.25 with gamma 0.5: average acceleration, unconditionally "
-                                    "stable and second order).")
+  p.string("integrator", "generalized_alpha",
+           "Time integration of the equations of motion: generalized_alpha (Chung & Hulbert 1993: second "
+           "order, unconditionally stable, damps only the frequencies the step does not resolve, by "
+           "spectral_radius) or newmark (newmark_beta, newmark_gamma: CML's dynamic simulator's method; "
+           "gamma > 1/2 damps but is first order).")
+      .choices({"generalized_alpha", "newmark"});
+  p.real("spectral_radius", 0.9, "1",
+         "Generalized-alpha's spectral radius at infinite frequency rho_inf: 1 is average acceleration (no "
+         "numerical damping), smaller values damp the unresolved frequencies (omega dt >> 1) more, while the "
+         "resolved ones keep an error of O((omega dt)^3) per cycle.")
+      .range(0.0, 1.0);
+  p.real("newmark_beta", 0.25, "1", "Newmark beta, with integrator = \"newmark\" (0.25 with gamma 0.5: average "
+                                    "acceleration, unconditionally stable and second order).")
       .range(0.0, 0.5);
-  p.real("newmark_gamma", 0.5, "1", "Newmark gamma (0.5: no numerical damping; > 0.5 damps high frequencies).")
+  p.real("newmark_gamma", 0.5, "1", "Newmark gamma, with integrator = \"newmark\" (0.5: no numerical damping; "
+                                     "> 0.5 damps high frequencies, first order).")
       .range(0.5, 1.0);
+  p.string("film_scheme", "bdf2",
+           "Time discretisation of the squeeze term d(ph)/dt of the Reynolds equation: bdf2 (second order, "
+           "variable step; the first step from a film at rest is backward Euler) or backward_euler (first "
+           "order: it damps the air-bearing modes by about omega dt / 2 per radian).")
+      .choices({"bdf2", "backward_euler"});
+  p.real("step_error_tolerance_m", 0.0, "m",
+         "Adaptive sub-steps: > 0 redoes a nominal step in halves when the local error estimate of its "
+         "displacement, as a spacing change at the slider's corners (or an in-plane displacement), exceeds "
+         "this, and doubles back when it is below a tenth of it; 0 keeps dt_s unless the coupling struggles. "
+         "Impacts of an intermittent contact are then resolved rather than stepped over.")
+      .non_negative();
   p.real("force_tolerance", 1e-4, "1",
          "The iteration between the equations of motion and the forces within a step stops when every "
          "generalized force changes by less than this times the preload (moments: preload x slider length).")
@@ -64,8 +87,12 @@ DynamicsOptions DynamicsOptions::from(const Params& p) {
   DynamicsOptions o;
   o.t_end_s = p.real("t_end_s");
   o.dt_s = p.real("dt_s");
+  o.integrator = p.string("integrator");
+  o.spectral_radius = p.real("spectral_radius");
   o.beta = p.real("newmark_beta");
   o.gamma = p.real("newmark_gamma");
+  o.film_scheme = p.string("film_scheme");
+  o.step_error_tolerance_m = p.real("step_error_tolerance_m");
   o.force_tolerance = p.real("force_tolerance");
   o.film_tolerance = p.real("film_tolerance");
   o.max_coupling_iterations = int(p.integer("max_coupling_iterations"));

@@ -9,7 +9,7 @@ namespace hdisim {
 
 namespace {
 
-constexpr std::int64_t kFormatVersion = 2;  // 2: state/iteration_stiffness, state/residual (the predictor)
+constexpr std::int64_t kFormatVersion = 3;  // 2: state/iteration_stiffness, the predictor; 3: state/force (generalized-alpha), film/previous_ph_Pa_m (BDF2)
 
 std::vector<double> vec(const Vec6& v) { return {v.begin(), v.end()}; }
 
@@ -48,7 +48,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
   w.write("state/a", vec(s.a), "m/s^2, rad/s^2, rad/s^2, m/s^2, m/s^2, rad/s^2");
   w.write("state/a_previous", vec(s.a_previous), "m/s^2, rad/s^2, rad/s^2, m/s^2, m/s^2, rad/s^2");
   w.write("state/reference", vec(cp.reference), "m, rad, rad, m, m, rad");
-  w.write("state/residual", vec(s.residual), "N, N m, N m, N, N, N m");
+  w.write("state/force", vec(s.force), "N, N m, N m, N, N, N m");
   w.write("state/iteration_matrix", std::vector<double>(s.iteration_matrix.begin(), s.iteration_matrix.end()), 6, 6);
   w.write("state/iteration_stiffness", std::vector<double>(s.iteration_stiffness.begin(), s.iteration_stiffness.end()),
           6, 6);
@@ -58,14 +58,18 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
   w.attribute("state", "cut_level", std::int64_t(s.cut_level));
   w.attribute("state", "easy_steps", std::int64_t(s.easy_steps));
   w.attribute("state", "steps_cut", std::int64_t(s.steps_cut));
+  w.attribute("state", "steps_refined", std::int64_t(s.steps_refined));
   w.attribute("state", "substeps", std::int64_t(s.substeps));
   w.attribute("state", "coupling_iterations", std::int64_t(s.coupling_iterations));
   w.attribute("state", "reynolds_iterations", std::int64_t(s.reynolds_iterations));
   w.attribute("state", "iteration_h_s", s.iteration_h_s);
   w.attribute("state", "refresh", std::int64_t(s.refresh));
   const std::size_t nx = c.grid().nx(), ny = c.grid().ny();
-  w.write("film/p_Pa", cp.pressure_Pa, ny, nx, "Pa");
-  w.write("film/ph_Pa_m", cp.ph_Pa_m, ny, nx, "Pa m");
+  w.write("film/p_Pa", cp.film.pressure_Pa, ny, nx, "Pa");
+  w.write("film/ph_Pa_m", cp.film.ph_Pa_m, ny, nx, "Pa m");
+  // BDF2's second point: p h one step back, and that step (0: none, the film at rest).
+  w.write("film/previous_ph_Pa_m", cp.film.has_previous ? cp.film.previous_ph_Pa_m : cp.film.ph_Pa_m, ny, nx, "Pa m");
+  w.attribute("film", "previous_dt_s", cp.film.has_previous ? cp.film.dt_s : 0.0);
   w.write("contact/state", cp.contact_state);
   w.commit();
 }
@@ -104,7 +108,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& 
   s.a = vec6(r.read("state/a"), file, "state/a");
   s.a_previous = vec6(r.read("state/a_previous"), file, "state/a_previous");
   cp.reference = vec6(r.read("state/reference"), file, "state/reference");
-  s.residual = vec6(r.read("state/residual"), file, "state/residual");
+  s.force = vec6(r.read("state/force"), file, "state/force");
   const io::Matrix m = r.read_matrix("state/iteration_matrix");
   if (m.rows != 6 || m.cols != 6) throw std::runtime_error(file.string() + ": error: state/iteration_matrix is not 6 x 6");
   std::copy(m.values.begin(), m.values.end(), s.iteration_matrix.begin());
@@ -118,13 +122,17 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& 
   s.cut_level = int(r.integer_attribute("state", "cut_level"));
   s.easy_steps = int(r.integer_attribute("state", "easy_steps"));
   s.steps_cut = long(r.integer_attribute("state", "steps_cut"));
+  s.steps_refined = long(r.integer_attribute("state", "steps_refined"));
   s.substeps = long(r.integer_attribute("state", "substeps"));
   s.coupling_iterations = long(r.integer_attribute("state", "coupling_iterations"));
   s.reynolds_iterations = long(r.integer_attribute("state", "reynolds_iterations"));
   s.iteration_h_s = r.real_attribute("state", "iteration_h_s");
   s.refresh = r.integer_attribute("state", "refresh") != 0;
-  cp.pressure_Pa = r.read_matrix("film/p_Pa").values;
-  cp.ph_Pa_m = r.read_matrix("film/ph_Pa_m").values;
+  cp.film.pressure_Pa = r.read_matrix("film/p_Pa").values;
+  cp.film.ph_Pa_m = r.read_matrix("film/ph_Pa_m").values;
+  cp.film.dt_s = r.real_attribute("film", "previous_dt_s");
+  cp.film.has_previous = cp.film.dt_s > 0;
+  if (cp.film.has_previous) cp.film.previous_ph_Pa_m = r.read_matrix("film/previous_ph_Pa_m").values;
   cp.contact_state = r.read("contact/state");
   return cp;
 }

@@ -38,7 +38,7 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     out.resumed_at_s = state.t_s;
     forces = std::make_unique<SliderForces>(c, o, out.reference);
     forces->settle(state.t_s, state.q);  // sizes the buffers; the film is replaced below
-    forces->restore_film(restored.pressure_Pa, restored.ph_Pa_m);
+    forces->restore_film(restored.film);
     if (c.contact) c.contact.object->restore(restored.contact_state);
     history = std::make_unique<HistoryWriter>(history_file, restored.rows);
   } else {
@@ -84,8 +84,7 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     cp.started_from_steady = out.started_from_steady;
     cp.steady_attitude = out.steady_attitude;
     cp.rows = history->rows();
-    cp.pressure_Pa = forces->film().pressure_Pa;
-    cp.ph_Pa_m = forces->film().ph_Pa_m;
+    cp.film = forces->film_state();
     if (c.contact) cp.contact_state = c.contact.object->state();
     write_checkpoint(checkpoint_file, cp, c, o.dt_s);
   };

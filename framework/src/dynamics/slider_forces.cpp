@@ -65,13 +65,31 @@ void SliderForces::settle(double t_s, const Vec6& q, std::span<const double> gue
   c_.solver->solve_into(film_, a, start, z, nullptr);
   have_film_ = true;
   have_previous_ = false;
+  have_history_ = false;  // a film at rest: its first step is backward Euler
 }
 
-void SliderForces::restore_film(std::span<const double> p, std::span<const double> ph) {
-  film_.pressure_Pa.assign(p.begin(), p.end());
-  film_.ph_Pa_m.assign(ph.begin(), ph.end());
+FilmState SliderForces::film_state() const {
+  FilmState f;
+  f.pressure_Pa = film_.pressure_Pa;
+  f.ph_Pa_m = film_.ph_Pa_m;
+  if (have_history_) {
+    f.previous_ph_Pa_m = previous_ph_;
+    f.dt_s = film_dt_s_;
+    f.has_previous = true;
+  }
+  return f;
+}
+
+void SliderForces::restore_film(const FilmState& f) {
+  film_.pressure_Pa.assign(f.pressure_Pa.begin(), f.pressure_Pa.end());
+  film_.ph_Pa_m.assign(f.ph_Pa_m.begin(), f.ph_Pa_m.end());
   have_film_ = true;
   have_previous_ = false;
+  have_history_ = f.has_previous;
+  if (f.has_previous) {
+    previous_ph_.assign(f.previous_ph_Pa_m.begin(), f.previous_ph_Pa_m.end());
+    film_dt_s_ = f.dt_s;
+  }
 }
 
 Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, ForceRecord& rec) {
@@ -92,7 +110,18 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
     // one Newton step to the film tolerance instead of two), kept at least half the
     // last pressure.
     const bool warm_trial = trial_.pressure_Pa.size() == g.size() && trial_.converged;
-    const Transient tr{dt, film_.ph_Pa_m, o_.film_tolerance};
+    // The squeeze term d(ph)/dt over the step: BDF2 on the last two accepted films
+    // (variable step, w = dt / dt_(n-1)), written as a backward-Euler step of length
+    // dt (1 + w) / (1 + 2w) from the combination ph* of the two, so that the solver
+    // needs no second history; backward Euler on the first step from a film at rest,
+    // and with film_scheme = "backward_euler" (docs/physics/dynamics.md).
+    Transient tr{dt, film_.ph_Pa_m, o_.film_tolerance};
+    if (o_.film_scheme == "bdf2" && have_history_) {
+      const double w = dt / film_dt_s_, c1 = (1 + w) * (1 + w) / (1 + 2 * w), c2 = w * w / (1 + 2 * w);
+      bdf_ph_.resize(film_.ph_Pa_m.size());
+      for (std::size_t k = 0; k < bdf_ph_.size(); ++k) bdf_ph_[k] = c1 * film_.ph_Pa_m[k] - c2 * previous_ph_[k];
+      tr = Transient{dt * (1 + w) / (1 + 2 * w), bdf_ph_, o_.film_tolerance};
+    }
     trial_dt_s_ = dt;
     if (warm_trial) {
       c_.solver->solve_into(trial_, a, trial_.pressure_Pa, z, &tr);
@@ -214,8 +243,10 @@ std::array<double, 3> SliderForces::static_in_plane(double t, const Vec6& q) {
 void SliderForces::accept() {
   if (air_solved_) {
     previous_p_.assign(film_.pressure_Pa.begin(), film_.pressure_Pa.end());
+    previous_ph_.assign(film_.ph_Pa_m.begin(), film_.ph_Pa_m.end());
     film_dt_s_ = trial_dt_s_;
     have_previous_ = true;
+    have_history_ = true;
     std::swap(film_, trial_);
   }
   trial_.converged = false;  // the next step warm-starts from the film

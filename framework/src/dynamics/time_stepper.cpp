@@ -10,6 +10,21 @@ namespace hdisim {
 TimeStepper::TimeStepper(SliderForces& forces, const DynamicsOptions& o, const StepperState& initial)
     : f_(forces), o_(o), s_(initial) {
   const SliderCase& c = f_.slider_case();
+  if (o_.integrator == "generalized_alpha") {
+    // Chung & Hulbert (1993), eq. 25: second order, unconditionally stable, spectral
+    // radius rho_inf at infinite frequency.
+    const double r = o_.spectral_radius;
+    alpha_m_ = (2 * r - 1) / (r + 1);
+    alpha_f_ = r / (r + 1);
+    gamma_ = 0.5 - alpha_m_ + alpha_f_;
+    beta_ = 0.25 * (1 - alpha_m_ + alpha_f_) * (1 - alpha_m_ + alpha_f_);
+  } else if (o_.integrator == "newmark") {
+    beta_ = o_.beta;
+    gamma_ = o_.gamma;
+  } else {
+    throw std::invalid_argument("[dynamics] integrator must be generalized_alpha or newmark, not \"" + o_.integrator +
+                                "\"");
+  }
   mass_ = mass_diagonal(c.body);
   for (double m : mass_)
     if (!(m > 0)) throw std::invalid_argument("[slider] mass and moments of inertia must be > 0 for a dynamic run");
@@ -17,6 +32,8 @@ TimeStepper::TimeStepper(SliderForces& forces, const DynamicsOptions& o, const S
   const double F = std::max(c.suspension.object->static_load(0, 0).preload_N, 1e-6);
   const double L = c.grid().x_m.back();
   scale_ = {F, F * L, F * L, F, F, F * L};
+  lever_x_ = std::max(c.body.centre_x_m, L - c.body.centre_x_m);
+  lever_y_ = 0.5 * (c.grid().y_m.back() - c.grid().y_m.front()) + std::fabs(c.body.centre_y_m);
 
   // The suspension's stiffness and damping at the load point, by differences of its
   // dynamic force (it may be nonlinear), moved to the generalized coordinates through
@@ -55,7 +72,7 @@ TimeStepper::TimeStepper(SliderForces& forces, const DynamicsOptions& o, const S
 void TimeStepper::initialise() {
   const Vec6 F = f_.evaluate(s_.t_s, o_.dt_s, s_.q, s_.v, rec_);
   for (int k = 0; k < 6; ++k) s_.a[k] = F[k] / mass_[k];
-  s_.residual = Vec6{};
+  s_.force = F;
   s_.a_previous = s_.a;
   s_.extrapolate = false;
   s_.reynolds_iterations += rec_.reynolds_iterations;
@@ -73,7 +90,8 @@ void TimeStepper::refresh_iteration_matrix(double h) {
   Eigen::Matrix<double, 6, 6> S;
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c)
-      S(r, c) = (r == c ? mass_[r] : 0.0) + o_.gamma * h * C_[r][c] + o_.beta * h * h * K[r][c];
+      S(r, c) = (r == c ? (1 - alpha_m_) * mass_[r] : 0.0) +
+                (1 - alpha_f_) * (gamma_ * h * C_[r][c] + beta_ * h * h * K[r][c]);
   const Eigen::Matrix<double, 6, 6> Si = S.fullPivLu().inverse();
   for (int r = 0; r < 6; ++r)
     for (int c = 0; c < 6; ++c) s_.iteration_matrix[6 * r + c] = Si(r, c);
@@ -84,9 +102,9 @@ void TimeStepper::refresh_iteration_matrix(double h) {
 Vec6 TimeStepper::predict(double h) const {
   // The first trial of a sub-step: one chord step of the equations of motion linearised
   // about the current state with the iteration matrix's stiffness and the suspension's
-  // damping, M a + C (v(a) - v_n) + K (q(a) - q_n) = F_n, where F_n = M a_n - R_n with
-  // R_n the residual the current state was accepted with:
-  //   S (a - a_n) = -K (h v_n + h^2 a_n / 2) - C h a_n - R_n.
+  // damping, F(a) ~ F_n - K (q(a) - q_n) - C (v(a) - v_n) in the step's equation
+  // M ((1 - a_m) a + a_m a_n) = (1 - a_f) F(a) + a_f F_n:
+  //   S (a - a_n) = F_n - M a_n - (1 - a_f) (K (h v_n + h^2 a_n / 2) + C h a_n).
   // The extrapolation 2 a_n - a_(n-1) missed the fast air-bearing modes (omega h ~ 0.3),
   // and without R_n a step accepted near the tolerance hands its imbalance on, so that
   // every second step needed a second force evaluation (docs/physics/dynamics.md,
@@ -96,8 +114,9 @@ Vec6 TimeStepper::predict(double h) const {
     Vec6 rhs{};
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c)
-        rhs[r] -= s_.iteration_stiffness[6 * r + c] * (h * s_.v[c] + 0.5 * h * h * s_.a[c]) + C_[r][c] * h * s_.a[c];
-    for (int r = 0; r < 6; ++r) rhs[r] -= s_.residual[r];
+        rhs[r] -= (1 - alpha_f_) * (s_.iteration_stiffness[6 * r + c] * (h * s_.v[c] + 0.5 * h * h * s_.a[c]) +
+                                    C_[r][c] * h * s_.a[c]);
+    for (int r = 0; r < 6; ++r) rhs[r] += s_.force[r] - mass_[r] * s_.a[r];
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) a[r] += s_.iteration_matrix[6 * r + c] * rhs[c];
   } else if (s_.extrapolate) {
@@ -106,8 +125,20 @@ Vec6 TimeStepper::predict(double h) const {
   return a;
 }
 
+double TimeStepper::error_estimate(const Vec6& a0, const Vec6& a1, double h) const {
+  // The local truncation error of the Newmark family's displacement, h^2 (beta - 1/6)
+  // (a_(n+1) - a_n) (Zienkiewicz & Xie 1991), as the spacing change at the ABS's
+  // farthest corner and the in-plane displacement there.
+  const double c = h * h * std::fabs(beta_ - 1.0 / 6.0);
+  const double out = c * (std::fabs(a1[0] - a0[0]) + lever_x_ * std::fabs(a1[1] - a0[1]) +
+                          lever_y_ * std::fabs(a1[2] - a0[2]));
+  const double in = c * (std::max(std::fabs(a1[3] - a0[3]), std::fabs(a1[4] - a0[4])) +
+                         std::max(lever_x_, lever_y_) * std::fabs(a1[5] - a0[5]));
+  return std::max(out, in);
+}
+
 bool TimeStepper::substep(double h, std::string& why) {
-  const double b = o_.beta, g = o_.gamma;
+  const double b = beta_, g = gamma_;
   const double t1 = s_.t_s + h;
   const Vec6 a0 = predict(h);
   Vec6 a = a0;
@@ -124,14 +155,16 @@ bool TimeStepper::substep(double h, std::string& why) {
       why = "the contact solver did not converge";
       return false;
     }
+    // The step's equation: inertia at t_(n+1-a_m), forces at t_(n+1-a_f).
     Vec6 R;
     double worst = 0;
     for (int k = 0; k < 6; ++k) {
-      R[k] = mass_[k] * a[k] - F[k];
+      R[k] = mass_[k] * ((1 - alpha_m_) * a[k] + alpha_m_ * s_.a[k]) - (1 - alpha_f_) * F[k] - alpha_f_ * s_.force[k];
       worst = std::max(worst, std::fabs(R[k]) / scale_[k]);
     }
     if (worst <= o_.force_tolerance) {
-      s_.residual = R;
+      step_error_m_ = std::max(step_error_m_, error_estimate(s_.a, a, h));
+      s_.force = F;
       s_.a_previous = s_.a;
       s_.q = q;
       s_.v = v;
@@ -158,9 +191,7 @@ bool TimeStepper::substep(double h, std::string& why) {
 
 bool TimeStepper::advance() {
   const StepperState start = s_;
-  const BearingSolution& film = f_.film();
-  film_p_.assign(film.pressure_Pa.begin(), film.pressure_Pa.end());
-  film_ph_.assign(film.ph_Pa_m.begin(), film.ph_Pa_m.end());
+  film_backup_ = f_.film_state();
   ContactModel* contact = f_.slider_case().contact.get();
   if (contact) contact_state_ = contact->state();
   const ForceRecord start_rec = rec_;
@@ -169,6 +200,7 @@ bool TimeStepper::advance() {
     const double h = o_.dt_s / n;
     std::string why;
     bool ok = true, hard = false;
+    step_error_m_ = 0;
     for (int k = 0; k < n && ok; ++k) {
       try {
         ok = substep(h, why);
@@ -178,11 +210,19 @@ bool TimeStepper::advance() {
       }
       hard = hard || last_iterations_ > 2;
     }
-    if (ok) {
+    // The local error estimate asks for finer sub-steps: redo the step as a cut does
+    // (counted apart), unless the smallest allowed already serve.
+    const double tol = o_.step_error_tolerance_m;
+    const bool refine = ok && tol > 0 && step_error_m_ > tol && s_.cut_level < o_.max_step_cuts;
+    if (ok && !refine) {
+      last_error_m_ = step_error_m_;
       s_.step = start.step + 1;
       s_.t_s = start.t_s + o_.dt_s;  // no drift of the nominal grid
+      // Easy: few coupling iterations and, with error control, an error estimate that
+      // a doubled sub-step (error ~ h^3) would keep below the tolerance.
+      const bool large_error = tol > 0 && step_error_m_ > 0.1 * tol;
       if (s_.cut_level > 0) {
-        s_.easy_steps = hard ? 0 : s_.easy_steps + 1;
+        s_.easy_steps = hard || large_error ? 0 : s_.easy_steps + 1;
         if (s_.easy_steps >= o_.grow_after_steps) {
           --s_.cut_level;
           s_.easy_steps = 0;
@@ -193,16 +233,19 @@ bool TimeStepper::advance() {
     }
     // Cut: back to the start of the nominal step, halve the sub-steps.
     const int level = s_.cut_level + 1;
-    const long cuts = s_.steps_cut + (s_.cut_level == start.cut_level ? 1 : 0);
+    const bool first_redo = s_.cut_level == start.cut_level;
+    const long cuts = s_.steps_cut + (first_redo && !refine ? 1 : 0);
+    const long refined = s_.steps_refined + (first_redo && refine ? 1 : 0);
     const long coupling = s_.coupling_iterations, reynolds = s_.reynolds_iterations;
     s_ = start;
     s_.cut_level = level;
     s_.easy_steps = 0;
     s_.steps_cut = cuts;
+    s_.steps_refined = refined;
     s_.coupling_iterations = coupling;
     s_.reynolds_iterations = reynolds;
     s_.extrapolate = false;
-    f_.restore_film(film_p_, film_ph_);
+    f_.restore_film(film_backup_);
     if (contact) contact->restore(contact_state_);
     rec_ = start_rec;
     s_.refresh = true;

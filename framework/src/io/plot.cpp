@@ -94,4 +94,9 @@ bool plot_track(const std::filesystem::path& track_csv, const std::filesystem::p
                    "--speed-m-s", number(speed_m_s)});
 }
 
+bool plot_modes(const std::filesystem::path& film_csv, const std::filesystem::path& modes_json,
+                const std::filesystem::path& png) {
+  return run_plot({"modes", film_csv.string(), modes_json.string(), "--out", png.string()});
+}
+
 }  // namespace hdisim::io

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "discretisation.hpp"
+#include "film_response_impl.hpp"
 #include "linear_solver.hpp"
 #include "newton.hpp"
 #include "outputs.hpp"
@@ -156,6 +157,7 @@ struct BearingSolver::Impl {
 
   // State of the last solve, for load_sensitivity().
   bool solved = false;
+  bool solved_steady = false;  // the last converged solve had no squeeze term
   Attitude attitude;
   bool has_z = false;
   std::vector<double> dR[3];
@@ -314,6 +316,7 @@ struct BearingSolver::Impl {
              const Transient* tr) {
     const auto t0 = std::chrono::steady_clock::now();
     solved = false;
+    solved_steady = false;
     const std::size_t n = grid.size();
     if (!initial.empty() && initial.size() != n)
       throw std::invalid_argument("Reynolds: the initial pressure has " + std::to_string(initial.size()) +
@@ -389,6 +392,7 @@ struct BearingSolver::Impl {
     const auto t_out = std::chrono::steady_clock::now();
     fill_outputs(*fine.level, grid, air, *slip, fine.P, opt.spacing_floor_m, opt.shear, *out_work, out);
     solved = true;
+    solved_steady = tr == nullptr;
     attitude = a;
     has_z = !z.empty();
     const auto t1 = std::chrono::steady_clock::now();
@@ -479,6 +483,80 @@ struct BearingSolver::Impl {
     have_dP = true;
     return S;
   }
+
+  // The linearised film about the last converged steady solve (film_response.hpp).
+  FilmResponse film_response(const FilmResponseOptions& o) {
+    if (!solved || !solved_steady)
+      throw std::logic_error("BearingSolver::film_response needs a converged steady solve to linearise about");
+    Stage& s = stages.back();
+    Level& lv = *s.level;
+    NewtonWork& w = *s.work;
+    const std::size_t nu = lv.unknowns();
+    const auto& unode = lv.unknown_node();
+    std::span<const double> zs;
+    if (has_z) zs = s.z;
+    auto m = std::make_unique<FilmResponse::Impl>();
+    m->opt = o;
+    m->n = nu;
+    // The steady Jacobian at the converged P, into buffers of its own (the Newton
+    // work keeps its state for the next solve).
+    lv.set_spacing(attitude, zs, opt.spacing_floor_m);
+    lv.set_transient(0, {});
+    m->J.resize(w.J.n1, w.J.n2);
+    lv.evaluate(s.P, w.R_trial, &m->J, *slip);
+    const double sigma = scales.sigma_s, inv_href = 1.0 / scales.h_ref_m;
+    m->D.resize(nu);
+    const auto& area = lv.area();
+    const auto& cvh = lv.cv_h_m();
+    for (std::size_t k = 0; k < nu; ++k) m->D[k] = sigma * area[k] * cvh[k] * inv_href;
+    // dR/da and d(cv H)/da by central differences, as load_sensitivity(); the spacing
+    // is affine in the attitude (floored nodes stay floored: their dH/da is 0).
+    const double dh = 1e-4 * std::max(lv.min_segment_h_m(), 1e-12);
+    const double L = grid.x_m.back(), half_b = 0.5 * (grid.y_m.back() - grid.y_m.front());
+    const double step[3] = {dh, dh / L, dh / half_b};
+    std::vector<double> hp(nu);
+    Eigen::Matrix<double, 3, 3> shear_p, shear_m;
+    for (int c = 0; c < 3; ++c) {
+      Attitude ap = attitude, am = attitude;
+      double* fp = c == 0 ? &ap.fh_m : c == 1 ? &ap.pitch_rad : &ap.roll_rad;
+      double* fm = c == 0 ? &am.fh_m : c == 1 ? &am.pitch_rad : &am.roll_rad;
+      *fp += step[c];
+      *fm -= step[c];
+      m->Ra[c].resize(nu);
+      m->G[c].resize(nu);
+      lv.set_spacing(ap, zs, opt.spacing_floor_m);
+      lv.evaluate(s.P, w.R_trial, nullptr, *slip);
+      std::copy(w.R_trial.begin(), w.R_trial.end(), m->Ra[c].begin());
+      std::copy(cvh.begin(), cvh.end(), hp.begin());
+      const auto sp = shear_loads(lv, grid, air, *slip, s.P, opt.spacing_floor_m, opt.shear, *out_work);
+      lv.set_spacing(am, zs, opt.spacing_floor_m);
+      lv.evaluate(s.P, w.R_trial, nullptr, *slip);
+      const auto sm = shear_loads(lv, grid, air, *slip, s.P, opt.spacing_floor_m, opt.shear, *out_work);
+      for (std::size_t k = 0; k < nu; ++k) {
+        m->Ra[c][k] = (m->Ra[c][k] - w.R_trial[k]) / (2 * step[c]);
+        const double dH = (hp[k] - cvh[k]) / (2 * step[c]) * inv_href;
+        m->G[c][k] = sigma * area[k] * s.P[unode[k]] * dH;
+      }
+      for (int r = 0; r < 3; ++r) m->Fa(3 + r, c) = (sp[r] - sm[r]) / (2 * step[c]);
+    }
+    lv.set_spacing(attitude, zs, opt.spacing_floor_m);
+    // Load rows per unit P of the unknowns: the pressure force and its first moments,
+    // then the shear's (exact derivative of its difference formula).
+    std::array<std::vector<double>, 3> gs;
+    shear_gradient(lv, grid, air, *slip, s.P, opt.spacing_floor_m, opt.shear, *out_work, gs);
+    for (auto& r : m->rows) r.resize(nu);
+    for (std::size_t k = 0; k < nu; ++k) {
+      const std::size_t nd = unode[k];
+      const double g = air.pressure_Pa * grid.area_m2[nd];
+      m->rows[0][k] = g;
+      m->rows[1][k] = g * grid.x_m[nd % grid.nx()];
+      m->rows[2][k] = g * grid.y_m[nd / grid.nx()];
+      for (int r = 0; r < 3; ++r) m->rows[3 + r][k] = gs[r][nd];
+    }
+    m->symbolic = std::make_unique<ComplexSymbolic>(w.J.n1, w.J.n2);
+    m->build();
+    return FilmResponse(std::move(m));
+  }
 };
 
 BearingSolver::BearingSolver(Grid grid, const RecessMap& geometry, const AirProperties& air,
@@ -506,6 +584,10 @@ void BearingSolver::forget_warm_state() {
 }
 
 LoadSensitivity BearingSolver::load_sensitivity() const { return impl_->sensitivity(); }
+
+FilmResponse BearingSolver::film_response(const FilmResponseOptions& options) const {
+  return impl_->film_response(options);
+}
 
 const Grid& BearingSolver::grid() const { return impl_->grid; }
 const ReynoldsOptions& BearingSolver::options() const { return impl_->opt; }

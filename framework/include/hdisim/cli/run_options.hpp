@@ -22,7 +22,8 @@ void add_run_options(CommandSpec& spec);
 // Built-in plugins, $HDISIM_PLUGIN_PATH, then each --plugin-path.
 PluginRegistry make_registry(const ParsedArgs& args);
 
-// Loads and validates CONFIG with the --set overrides; -o becomes output.dir.
-RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry);
+// Loads and validates CONFIG with the --set overrides, then `extra` ones (a command's
+// own options that stand for config keys); -o becomes output.dir.
+RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry, const std::vector<std::string>& extra = {});
 
 }  // namespace hdisim::cli

@@ -11,7 +11,13 @@ namespace hdisim {
 struct DynamicsOptions {
   double t_end_s = 1e-3;
   double dt_s = 1e-7;           // nominal step and the sampling interval of the history
+  // "generalized_alpha" (Chung & Hulbert 1993: second order, high-frequency damping set
+  // by spectral_radius; 1 is average acceleration) or "newmark" (beta, gamma: CML's).
+  std::string integrator = "generalized_alpha";
+  double spectral_radius = 0.9;     // rho_inf of generalized-alpha, in [0, 1]
   double beta = 0.25, gamma = 0.5;  // Newmark (average acceleration: unconditionally stable, 2nd order)
+  std::string film_scheme = "bdf2";  // squeeze term: "bdf2" (second order) or "backward_euler"
+  double step_error_tolerance_m = 0; // > 0: sub-steps chosen from the local error estimate (m of spacing)
   double force_tolerance = 1e-4;    // coupling iterations stop when every force changes by less than
                                     // this times the preload (moments: preload x L)
   double film_tolerance = 3e-6;     // Reynolds Newton tolerance of the film solves within a step

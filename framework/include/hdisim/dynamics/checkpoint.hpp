@@ -18,8 +18,7 @@ struct Checkpoint {
   bool started_from_steady = false;
   Attitude steady_attitude;
   long rows = 0;                      // history.csv rows the checkpoint covers
-  std::vector<double> pressure_Pa;    // the accepted film
-  std::vector<double> ph_Pa_m;
+  FilmState film;                     // the accepted film and its memory
   std::vector<double> contact_state;  // the contact model's warm start
 };
 

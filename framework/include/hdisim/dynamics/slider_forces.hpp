@@ -14,6 +14,17 @@
 
 namespace hdisim {
 
+// The film's memory between steps: the accepted pressure and its mass p h at step n,
+// p h at step n - 1 and the step between them (BDF2's second point), and the pressure
+// before (the extrapolated start of the next solve). Backed up by a cut step and
+// written to checkpoints.
+struct FilmState {
+  std::vector<double> pressure_Pa, ph_Pa_m;  // step n
+  std::vector<double> previous_ph_Pa_m;      // step n - 1 (BDF2)
+  double dt_s = 0;                           // t_n - t_(n-1)
+  bool has_previous = false;                 // previous_ph_Pa_m and dt_s hold step n - 1
+};
+
 // What one evaluation found, for the history and the diagnostics.
 struct ForceRecord {
   Attitude attitude;
@@ -46,11 +57,15 @@ class SliderForces {
   // The film of the last evaluate() becomes the accepted one (the next step's history).
   void accept();
 
-  // The accepted film and the contact model's warm start, for checkpoints.
+  // The accepted film (fields of the last accepted evaluation).
   const BearingSolution& film() const { return film_; }
-  void restore_film(std::span<const double> pressure_Pa, std::span<const double> ph_Pa_m);
+  // The film's memory, for a cut step's backup and for checkpoints; restoring it
+  // makes the next evaluation integrate the squeeze term as from that state.
+  FilmState film_state() const;
+  void restore_film(const FilmState& f);
   // The next step's film solve starts from the last film, not from the pressure
   // extrapolated through the last two (a restart point: a resumed run has only one).
+  // The squeeze term's second point (BDF2) is kept: it is in the checkpoint.
   void forget_history() { have_previous_ = false; }
 
   // d(generalized force)/d(q) of the vertical block (z, pitch, roll) at the last
@@ -90,6 +105,10 @@ class SliderForces {
   std::vector<double> previous_p_, start_p_;
   double film_dt_s_ = 0, trial_dt_s_ = 0;
   bool have_previous_ = false;
+  // BDF2: p h of the film accepted before film_ (film_dt_s_ before it), and the
+  // combination (1 + w)^2/(1 + 2w) ph_n - w^2/(1 + 2w) ph_(n-1) of a step.
+  std::vector<double> previous_ph_, bdf_ph_;
+  bool have_history_ = false;
   std::size_t tec_node_ = 0;
   bool air_solved_ = false;
 };

@@ -46,6 +46,12 @@ bool plot_overlay(const std::vector<PlotRun>& runs, const std::vector<std::strin
 bool plot_track(const std::filesystem::path& track_csv, const std::filesystem::path& spectrum_csv,
                 const std::filesystem::path& png, const std::string& title, double speed_m_s);
 
+// The modal analysis (hdisim modes): the air film's stiffness and damping against
+// frequency (film_coefficients.csv) and the modes' frequencies, damping ratios and
+// shapes (modes.json).
+bool plot_modes(const std::filesystem::path& film_csv, const std::filesystem::path& modes_json,
+                const std::filesystem::path& png);
+
 // The tools/ folder holding plot.py (source tree or installed share/hdisim).
 std::filesystem::path tools_dir();
 

@@ -17,6 +17,7 @@
 #include "hdisim/disk_profile.hpp"
 #include "hdisim/geometry/recess_map.hpp"
 #include "hdisim/params.hpp"
+#include "hdisim/reynolds/film_response.hpp"
 #include "hdisim/reynolds/shear_options.hpp"
 #include "hdisim/slip_model.hpp"
 
@@ -145,6 +146,12 @@ class BearingSolver {
 
   // Sensitivity of the loads of the last converged solve to the attitude.
   LoadSensitivity load_sensitivity() const;
+
+  // The film's linear response to small motions of the attitude about the last
+  // solve, which must be a converged steady one (no Transient): film_response.hpp.
+  // Self-contained: later solves do not change it. Throws std::logic_error without
+  // such a solve.
+  FilmResponse film_response(const FilmResponseOptions& options = {}) const;
 
   // Drops what a solve carries to the next beyond its inputs (the kept multigrid
   // preconditioners, the sensitivities' starting guesses): the next solve then

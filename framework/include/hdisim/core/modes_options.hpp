@@ -1,0 +1,30 @@
+// The [modes] section: the band and the degrees of freedom of `hdisim modes`, the
+// linearised dynamics of the slider about its steady state (docs/physics/modes.md).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "hdisim/params.hpp"
+
+namespace hdisim {
+
+struct ModesOptions {
+  double f_min_Hz = 1e3, f_max_Hz = 3e6;  // modes and film coefficients in this band
+  int points = 100;                       // film coefficients: log-spaced frequencies
+  std::array<bool, 6> dofs{true, true, true, true, true, true};  // SixDof order: z, pitch, roll, x, y, yaw
+  std::string at = "steady";              // "steady" or "attitude" ([attitude])
+  double tolerance = 1e-6;                // the film's reduced model: relative residual
+  double min_participation = 0.1;         // modes below it are the film's own, not the slider's
+  double max_damping_ratio = 0.3;         // more damped roots are relaxation, not oscillation
+
+  static ParamList params();
+  // Throws std::invalid_argument "[modes] <key>: ..." for a bad band or DOF list.
+  static ModesOptions from(const Params& p);
+};
+
+// "z,pitch,roll" -> mask; throws std::invalid_argument naming the unknown entry.
+std::array<bool, 6> parse_dofs(const std::string& text);
+extern const std::array<const char*, 6> kDofNames;  // z, pitch, roll, x, y, yaw
+
+}  // namespace hdisim

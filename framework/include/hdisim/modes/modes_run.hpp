@@ -1,0 +1,39 @@
+// `hdisim modes` as a library call: the state to linearise about (the steady flying
+// attitude or [attitude]), the linear model there, its modes and film coefficients,
+// and the result files (docs/physics/modes.md). The CLI, a design loop and a Python
+// binding call these.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hdisim/assembly/slider_case.hpp"
+#include "hdisim/config/run_config.hpp"
+#include "hdisim/io/json.hpp"
+#include "hdisim/modes/modal_analysis.hpp"
+
+namespace hdisim {
+
+struct ModesRun {
+  ModesOptions options;
+  ModalAnalysis analysis;
+  bool from_steady = false;
+  SteadyResult steady;       // when from_steady
+  double steady_s = 0;       // wall time of the steady solve
+  double linearise_s = 0;    // of the surface differences and the film's reduced model
+  std::vector<LinearTerm> terms;  // the frequency-independent terms, for the report
+};
+
+// Throws std::runtime_error when the steady state cannot be found (its failure).
+ModesRun run_modes(SliderCase& c, const RunConfig& config);
+
+// modes.json: the state, every mode (frequency, damping, growth rate and its shares,
+// shape, node line, name), the verdict, the film model's figures, the terms' matrices.
+io::Json modes_json(const ModesRun& r, const SliderCase& c);
+// film_coefficients.csv: f_Hz and the 9 K and 9 C entries (rows F_z, M_pitch, M_roll
+// about the mass centre; columns z, pitch, roll), SI units in the column names.
+void write_film_coefficients(const std::filesystem::path& file, const ModalAnalysis& a);
+// The table printed on stdout.
+std::string modes_table(const ModesRun& r, const SliderCase& c);
+
+}  // namespace hdisim

@@ -1,0 +1,353 @@
+#include "hdisim/reynolds/film_response.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <atomic>
+#include <thread>
+
+#include <Eigen/Eigenvalues>
+
+#include "film_response_impl.hpp"
+
+namespace hdisim {
+
+using cd = std::complex<double>;
+
+namespace {
+
+// y = J x for a real five-point operator and a real vector.
+void apply(const reynolds::Stencil5& J, const double* x, double* y) {
+  J.apply(std::span<const double>(x, J.size()), std::span<double>(y, J.size()));
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+namespace {
+
+// Runs work(k) for k in [0, m) on up to `threads` threads (0: one per core); the first
+// exception is rethrown.
+template <class F>
+void side_by_side(std::size_t m, int threads, const F& work) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t team = std::max<std::size_t>(1, std::min<std::size_t>(m, threads > 0 ? std::size_t(threads) : hw));
+  std::vector<std::exception_ptr> err(m);
+  std::atomic<std::size_t> next{0};
+  auto loop = [&] {
+    for (std::size_t k; (k = next++) < m;) {
+      try {
+        work(k);
+      } catch (...) {
+        err[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> th;
+  for (std::size_t t = 1; t < team; ++t) th.emplace_back(loop);
+  loop();
+  for (auto& t : th) t.join();
+  for (auto& e : err)
+    if (e) std::rethrow_exception(e);
+}
+
+// Expansion points whose LU is kept (each ~75 MB at 257 x 257): the oldest beyond
+// this lose theirs and take no more coefficients.
+constexpr std::size_t kKeptFactors = 8;
+constexpr int kMaxMoments = 10;
+
+}  // namespace
+
+void FilmResponse::Impl::add_shifts(const std::vector<cd>& s_new) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t first = expansion.size();
+  for (const cd& s : s_new) {
+    expansion.emplace_back();
+    expansion.back().s = s;
+  }
+  side_by_side(s_new.size(), opt.threads, [&](std::size_t k) {
+    Shift& e = expansion[first + k];
+    e.lu = std::make_unique<reynolds::ComplexFactor>(*symbolic, J, D, e.s);
+  });
+  std::vector<std::size_t> fresh;
+  for (std::size_t k = first; k < expansion.size(); ++k) fresh.push_back(k);
+  wall_s += seconds_since(t0);
+  add_moments(fresh, 2);
+  // Release the oldest factors beyond the budget.
+  std::size_t kept = 0;
+  for (std::size_t k = expansion.size(); k-- > 0;)
+    if (expansion[k].lu && ++kept > kKeptFactors) expansion[k].lu.reset();
+}
+
+void FilmResponse::Impl::add_moments(const std::vector<std::size_t>& which, int more) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Taylor coefficients of x(s) = -(J + sD)^-1 (Ra + sG) about s_k, with A = J + s_k D:
+  //   A x_0 = -(Ra + s_k G),  A x_1 = -(G + D x_0),  A x_j = -D x_(j-1)  (j >= 2).
+  std::vector<std::vector<Eigen::VectorXcd>> got(which.size());
+  side_by_side(which.size(), opt.threads, [&](std::size_t w) {
+    Shift& e = expansion[which[w]];
+    std::vector<cd> b(n);
+    for (int step = 0; step < more && e.moments < kMaxMoments; ++step, ++e.moments)
+      for (int c = 0; c < 3; ++c) {
+        std::vector<cd>& x = e.last[std::size_t(c)];
+        if (e.moments == 0) {
+          x.resize(n);
+          for (std::size_t q = 0; q < n; ++q) b[q] = -(Ra[c][q] + e.s * G[c][q]);
+        } else {
+          for (std::size_t q = 0; q < n; ++q) b[q] = -((e.moments == 1 ? G[c][q] : 0.0) + D[q] * x[q]);
+        }
+        e.lu->solve(b, x);
+        got[w].push_back(Eigen::Map<const Eigen::VectorXcd>(x.data(), Eigen::Index(n)));
+      }
+  });
+  std::vector<Eigen::VectorXd> vectors;
+  for (std::size_t w = 0; w < which.size(); ++w)
+    for (const auto& v : got[w]) {
+      vectors.push_back(v.real());
+      if (expansion[which[w]].s.imag() != 0) vectors.push_back(v.imag());
+    }
+  wall_s += seconds_since(t0);
+  extend(std::move(vectors));
+}
+
+void FilmResponse::Impl::extend(std::vector<Eigen::VectorXd> add) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Block classical Gram-Schmidt twice against the basis (two matrix products over V
+  // per call instead of four matrix-vector passes per vector), then twice within the
+  // new block; parts that the basis already spans to 1e-10 are dropped (the higher
+  // Taylor coefficients soon are).
+  const Eigen::Index r0 = r;
+  Eigen::MatrixXd W(n, Eigen::Index(add.size()));
+  Eigen::Index w = 0;
+  for (auto& v : add) {
+    const double norm0 = v.norm();
+    if (norm0 > 0 && std::isfinite(norm0)) W.col(w++) = v / norm0;
+  }
+  W.conservativeResize(Eigen::NoChange, w);
+  for (int pass = 0; pass < 2 && r0 > 0; ++pass) W.noalias() -= V() * (V().transpose() * W);
+  if (Vs.cols() < r0 + w) {
+    const Eigen::Index cap = std::max<Eigen::Index>(2 * Vs.cols(), r0 + w);
+    Eigen::MatrixXd grown(n, cap), grown_j(n, cap);
+    grown.leftCols(r0) = V();
+    grown_j.leftCols(r0) = JV();
+    Vs.swap(grown);
+    JVs.swap(grown_j);
+  }
+  for (Eigen::Index j = 0; j < w; ++j) {
+    Eigen::VectorXd v = W.col(j);
+    const double before = v.norm();
+    for (int pass = 0; pass < 2 && r > r0; ++pass)
+      v.noalias() -= Vs.middleCols(r0, r - r0) * (Vs.middleCols(r0, r - r0).transpose() * v);
+    // Against the whole old basis once more when the block's own projection took
+    // most of it (the first passes were then not enough).
+    if (v.norm() < 0.5 * before && r0 > 0) v.noalias() -= Vs.leftCols(r0) * (Vs.leftCols(r0).transpose() * v);
+    const double left = v.norm();
+    if (left < 1e-10) continue;
+    Vs.col(r++) = v / left;
+  }
+  for (Eigen::Index j = r0; j < r; ++j) apply(J, Vs.col(j).data(), JVs.col(j).data());
+  // Projections: only the new rows and columns.
+  const Eigen::Map<const Eigen::VectorXd> Dm(D.data(), Eigen::Index(n));
+  const auto Vn = Vs.middleCols(r0, r - r0), JVn = JVs.middleCols(r0, r - r0);
+  ss.Jr.conservativeResize(r, r);
+  ss.Dr.conservativeResize(r, r);
+  if (r0 > 0) {
+    ss.Jr.topRightCorner(r0, r - r0) = Vs.leftCols(r0).transpose() * JVn;
+    ss.Jr.bottomLeftCorner(r - r0, r0) = Vn.transpose() * JVs.leftCols(r0);
+    ss.Dr.topRightCorner(r0, r - r0) = Vs.leftCols(r0).transpose() * (Dm.asDiagonal() * Vn);
+    ss.Dr.bottomLeftCorner(r - r0, r0) = ss.Dr.topRightCorner(r0, r - r0).transpose();
+  }
+  ss.Jr.bottomRightCorner(r - r0, r - r0) = Vn.transpose() * JVn;
+  ss.Dr.bottomRightCorner(r - r0, r - r0) = Vn.transpose() * (Dm.asDiagonal() * Vn);
+  ss.Br.conservativeResize(r, 3);
+  ss.Gr.conservativeResize(r, 3);
+  for (int c = 0; c < 3; ++c) {
+    ss.Br.col(c).tail(r - r0) = Vn.transpose() * Eigen::Map<const Eigen::VectorXd>(Ra[c].data(), Eigen::Index(n));
+    ss.Gr.col(c).tail(r - r0) = Vn.transpose() * Eigen::Map<const Eigen::VectorXd>(G[c].data(), Eigen::Index(n));
+  }
+  ss.Cr.conservativeResize(6, r);
+  for (int row = 0; row < 6; ++row)
+    ss.Cr.row(row).tail(r - r0) = Eigen::Map<const Eigen::VectorXd>(rows[row].data(), Eigen::Index(n)).transpose() * Vn;
+  ss.Fa = Fa;
+  shifts.clear();
+  for (const Shift& e : expansion) shifts.push_back(e.s);
+  make_schur_form();
+  wall_s += seconds_since(t0);
+}
+
+long FilmResponse::Impl::nearest(cd s) const {
+  long best = -1;
+  double dist = INFINITY;
+  for (std::size_t k = 0; k < expansion.size(); ++k) {
+    const Shift& e = expansion[k];
+    if (!e.lu || e.moments >= kMaxMoments) continue;
+    const double d = std::abs(std::log(std::abs(s) / std::abs(e.s))) + std::abs(std::arg(s) - std::arg(e.s));
+    if (d < dist) {
+      dist = d;
+      best = long(k);
+    }
+  }
+  return dist < std::log(3.0) ? best : -1;
+}
+
+bool FilmResponse::Impl::refine(cd s) {
+  bool added = false;
+  for (int round = 0; round < 3 && residual(s) > opt.tolerance; ++round) {
+    const long k = nearest(s);
+    if (k >= 0 && round < 2) {
+      add_moments({std::size_t(k)}, 2);
+    } else {
+      if (int(expansion.size()) >= opt.max_shifts) break;
+      add_shifts({s});
+    }
+    added = true;
+  }
+  return added;
+}
+
+void FilmResponse::Impl::make_schur_form() {
+  const Eigen::LLT<Eigen::MatrixXd> Dl(ss.Dr);
+  const Eigen::MatrixXd Lm = Dl.matrixL();
+  // A = L^-1 Jr L^-T
+  const Eigen::MatrixXd LiJ = Lm.triangularView<Eigen::Lower>().solve(ss.Jr);
+  const Eigen::MatrixXd A = Lm.triangularView<Eigen::Lower>().solve(LiJ.transpose()).transpose();
+  const Eigen::ComplexSchur<Eigen::MatrixXcd> schur(A.cast<cd>());
+  R = schur.matrixT();
+  const Eigen::MatrixXcd& U = schur.matrixU();
+  X = Lm.transpose().triangularView<Eigen::Upper>().solve(U.real()).cast<cd>() +
+      cd(0, 1) * Lm.transpose().triangularView<Eigen::Upper>().solve(U.imag()).cast<cd>();
+  PB = U.adjoint() * Lm.triangularView<Eigen::Lower>().solve(ss.Br).cast<cd>();
+  PG = U.adjoint() * Lm.triangularView<Eigen::Lower>().solve(ss.Gr).cast<cd>();
+  CX = ss.Cr.cast<cd>() * X;
+}
+
+Eigen::MatrixXcd FilmResponse::Impl::triangular(cd s) const {
+  Eigen::MatrixXcd T = R;
+  T.diagonal().array() += s;
+  Eigen::MatrixXcd b = PB + s * PG;
+  T.triangularView<Eigen::Upper>().solveInPlace(b);
+  return b;
+}
+
+FilmLoads FilmResponse::Impl::reduced_loads(cd s) const {
+  const Eigen::MatrixXcd y = -(CX * triangular(s));
+  FilmLoads L;
+  for (int row = 0; row < 6; ++row)
+    for (int c = 0; c < 3; ++c) L(row, c) = y(row, c) + Fa(row, c);
+  return L;
+}
+
+Eigen::MatrixXcd FilmResponse::Impl::reduced(cd s) const { return -(X * triangular(s)); }
+
+double FilmResponse::Impl::residual(cd s) const {
+  // (J + sD) V x + Ra + s G per attitude column, with J V = JV and D diagonal: the six
+  // real and imaginary parts in one pass over V and one over JV.
+  const Eigen::MatrixXcd x = reduced(s);
+  Eigen::MatrixXd xs(r, 6);
+  xs.leftCols(3) = x.real();
+  xs.rightCols(3) = x.imag();
+  const Eigen::MatrixXd Vx = V() * xs, JVx = JV() * xs;
+  const Eigen::Map<const Eigen::VectorXd> Dm(D.data(), Eigen::Index(n));
+  const double sr = s.real(), si = s.imag();
+  double worst = 0;
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::Map<const Eigen::VectorXd> ra(Ra[c].data(), Eigen::Index(n)), g(G[c].data(), Eigen::Index(n));
+    const auto Vr = Vx.col(c), Vi = Vx.col(3 + c);
+    const double re = (JVx.col(c) + Dm.cwiseProduct(sr * Vr - si * Vi) + ra + sr * g).squaredNorm();
+    const double im = (JVx.col(3 + c) + Dm.cwiseProduct(sr * Vi + si * Vr) + si * g).squaredNorm();
+    const double bn = std::sqrt((ra + sr * g).squaredNorm() + (si * g).squaredNorm());
+    if (bn > 0) worst = std::max(worst, std::sqrt(re + im) / bn);
+  }
+  return worst;
+}
+
+FilmLoads FilmResponse::Impl::loads_of(const Eigen::MatrixXcd& P) const {
+  FilmLoads L;
+  for (int row = 0; row < 6; ++row) {
+    const Eigen::Map<const Eigen::VectorXd> w(rows[row].data(), Eigen::Index(n));
+    for (int c = 0; c < 3; ++c) L(row, c) = w.cast<cd>().dot(P.col(c)) + Fa(row, c);
+  }
+  return L;
+}
+
+void FilmResponse::Impl::build() {
+  if (!(opt.f_min_Hz > 0) || !(opt.f_max_Hz > opt.f_min_Hz))
+    throw std::invalid_argument("film response: the band needs 0 < f_min_Hz < f_max_Hz");
+  // One shift per decade (at least the two ends and the middle), each with the
+  // solution and its first derivative; where a midpoint between neighbours (in log f)
+  // has a residual above the tolerance, both neighbours get two more Taylor
+  // coefficients (a few solves with their kept LUs), and once they have their fill, a
+  // shift is placed at the midpoint (docs/physics/modes.md).
+  const double decades = std::log10(opt.f_max_Hz / opt.f_min_Hz);
+  const int count = std::max(3, int(std::ceil(decades)) + 1);
+  std::vector<cd> s;
+  for (int k = 0; k < count; ++k) s.push_back(cd(0, 2 * M_PI * opt.f_min_Hz * std::pow(10.0, decades * k / (count - 1))));
+  add_shifts(s);
+  for (int round = 0; round < 4 * kMaxMoments; ++round) {
+    std::vector<std::size_t> order(expansion.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return std::abs(expansion[a].s) < std::abs(expansion[b].s);
+    });
+    std::vector<std::size_t> grow;
+    std::vector<cd> place;
+    for (std::size_t k = 0; k + 1 < order.size(); ++k) {
+      const Shift &a = expansion[order[k]], &b = expansion[order[k + 1]];
+      if (a.s.real() != 0 || b.s.real() != 0) continue;  // shifts off the axis (modes) bound no interval
+      const cd mid(0, std::sqrt(a.s.imag() * b.s.imag()));
+      if (residual(mid) <= opt.tolerance) continue;
+      bool more = false;
+      for (std::size_t e : {order[k], order[k + 1]})
+        if (expansion[e].lu && expansion[e].moments < kMaxMoments) {
+          grow.push_back(e);
+          more = true;
+        }
+      if (!more) place.push_back(mid);
+    }
+    std::sort(grow.begin(), grow.end());
+    grow.erase(std::unique(grow.begin(), grow.end()), grow.end());
+    if (grow.empty() && place.empty()) return;
+    if (!grow.empty()) add_moments(grow, 2);
+    if (!place.empty()) {
+      if (int(expansion.size()) >= opt.max_shifts) return;
+      if (int(expansion.size() + place.size()) > opt.max_shifts) place.resize(std::size_t(opt.max_shifts) - expansion.size());
+      add_shifts(place);
+    }
+  }
+}
+
+FilmResponse::FilmResponse() = default;
+FilmResponse::~FilmResponse() = default;
+FilmResponse::FilmResponse(FilmResponse&&) noexcept = default;
+FilmResponse& FilmResponse::operator=(FilmResponse&&) noexcept = default;
+FilmResponse::FilmResponse(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+FilmLoads FilmResponse::loads(cd s) const { return impl_->reduced_loads(s); }
+
+FilmLoads FilmResponse::exact_loads(cd s) const {
+  Impl& m = *impl_;
+  reynolds::ComplexFactor lu(*m.symbolic, m.J, m.D, s);
+  Eigen::MatrixXcd P(Eigen::Index(m.n), 3);
+  std::vector<cd> b(m.n), x(m.n);
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t q = 0; q < m.n; ++q) b[q] = -(m.Ra[c][q] + s * m.G[c][q]);
+    lu.solve(b, x);
+    for (std::size_t q = 0; q < m.n; ++q) P(Eigen::Index(q), c) = x[q];
+  }
+  return m.loads_of(P);
+}
+
+double FilmResponse::residual(cd s) const { return impl_->residual(s); }
+void FilmResponse::add_shift(cd s) { impl_->add_shifts({s}); }
+bool FilmResponse::refine_at(cd s) { return impl_->refine(s); }
+const FilmResponse::StateSpace& FilmResponse::state_space() const { return impl_->ss; }
+const std::vector<cd>& FilmResponse::shifts() const { return impl_->shifts; }
+int FilmResponse::basis_size() const { return int(impl_->r); }
+double FilmResponse::tolerance() const { return impl_->opt.tolerance; }
+double FilmResponse::build_wall_s() const { return impl_->wall_s; }
+
+}  // namespace hdisim
