@@ -331,7 +331,7 @@ def modes(args):
                 ax.set_xlabel("frequency (Hz)")
     ax = fig.add_subplot(grid[2, :])
     for m in result["modes"]:
-        colour = "tab:blue" if m["stable"] else "tab:red"
+        colour = "tab:grey" if m.get("neutral") else ("tab:blue" if m["stable"] else "tab:red")
         ax.scatter([m["frequency_Hz"]], [m["damping_ratio"]], color=colour, s=30, zorder=3)
         ax.annotate(m["name"], (m["frequency_Hz"], m["damping_ratio"]), textcoords="offset points", xytext=(4, 4),
                     fontsize=8)

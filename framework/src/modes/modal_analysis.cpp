@@ -246,8 +246,7 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
     // x is where the model's z sits).
     const double xg = m.film_in(0, 1) + L;  // d fh / d pitch = x_G - L
     const cd zq = q[0], pq = q[1];
-    md.node_x_m = std::norm(pq) > 0 ? xg + (zq * std::conj(pq)).real() / std::norm(pq)
-                                    : std::numeric_limits<double>::quiet_NaN();
+    md.node_x_m = std::numeric_limits<double>::quiet_NaN();
     const auto& p = md.participation;
     const double in_plane = p[3] + p[4] + p[5];
     if (in_plane > 0.5) {
@@ -258,6 +257,7 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
       md.name = (roll_count++ ? ordinal(roll_count - 1) + " " : "") + "roll";
     } else {
       md.name = ordinal(pitch_count++) + " pitch";
+      md.node_x_m = xg + (zq * std::conj(pq)).real() / std::norm(pq);
     }
     // Every physics' part of Re(s): q^H T(s) q = 0 gives Im(s^2) q^H M q = -sum Im(q^H Z_k q).
     Eigen::VectorXcd qv = r.q;
@@ -273,7 +273,7 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
       share("air shear", m.film_shear(r.s));
     }
     for (const auto& t : m.terms) share(t.name, LinearSliderModel::impedance(t, r.s));
-    if (!md.stable()) {
+    if (md.unstable()) {
       // The same mode with each physics but the film removed: the nearest root.
       for (const auto& t : m.terms) {
         const auto rs = slider_roots(m, d, o, &t);
@@ -304,24 +304,30 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
       out.film.push_back(c);
     }
 
-  // Verdict.
+  // Verdict: unstable modes with what drives them, else the least damped; neutral
+  // modes (no damping at all) are named apart.
   char line[512];
   const Mode* least = nullptr;
+  std::string neutral;
   for (const Mode& md : out.modes) {
-    if (!md.stable()) out.stable = false;
-    if (!least || md.damping_ratio < least->damping_ratio) least = &md;
+    if (md.unstable()) out.stable = false;
+    if (md.neutral()) neutral += (neutral.empty() ? "" : ", ") + md.name;
+    else if (md.stable() && (!least || md.damping_ratio < least->damping_ratio)) least = &md;
   }
   if (out.modes.empty()) {
     std::snprintf(line, sizeof line, "no slider mode between %.3g and %.3g Hz", o.f_min_Hz, o.f_max_Hz);
     out.verdict = line;
   } else if (out.stable) {
-    std::snprintf(line, sizeof line, "stable: every mode between %.3g and %.3g Hz is damped (least: %s, %.4g kHz, zeta %.3g)",
-                  o.f_min_Hz, o.f_max_Hz, least->name.c_str(), least->frequency_Hz * 1e-3, least->damping_ratio);
+    if (least)
+      std::snprintf(line, sizeof line, "stable: every mode between %.3g and %.3g Hz is damped (least: %s, %.4g kHz, zeta %.3g)",
+                    o.f_min_Hz, o.f_max_Hz, least->name.c_str(), least->frequency_Hz * 1e-3, least->damping_ratio);
+    else
+      std::snprintf(line, sizeof line, "no mode between %.3g and %.3g Hz grows", o.f_min_Hz, o.f_max_Hz);
     out.verdict = line;
   } else {
     out.verdict = "UNSTABLE:";
     for (const Mode& md : out.modes) {
-      if (md.stable()) continue;
+      if (!md.unstable()) continue;
       double pos = 0;
       for (const auto& sh : md.shares) pos += std::max(sh.growth_rate_1_s, 0.0);
       std::snprintf(line, sizeof line, " %s (%.4g kHz) grows at %.3g 1/s, driven by", md.name.c_str(),
@@ -339,6 +345,7 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
     }
     out.verdict.pop_back();
   }
+  if (!neutral.empty()) out.verdict += "; undamped (no damping acts on them): " + neutral;
   if (m.has_film) {
     out.film_shifts = int(m.film.shifts().size());
     out.film_basis = m.film.basis_size();

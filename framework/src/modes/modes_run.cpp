@@ -76,7 +76,8 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
         .set("frequency_Hz", m.frequency_Hz)
         .set("damping_ratio", m.damping_ratio)
         .set("growth_rate_1_s", m.growth_rate_1_s)
-        .set("stable", m.stable());
+        .set("stable", m.stable())
+        .set("neutral", m.neutral());
     io::Json shape, part;
     for (int k = 0; k < 6; ++k) {
       shape.set(kDofNames[std::size_t(k)], std::vector<double>{m.shape[std::size_t(k)].real(), m.shape[std::size_t(k)].imag()});

@@ -35,7 +35,11 @@ struct Mode {
   double film_residual = 0;              // the film model's relative residual at s
   std::vector<ModeShare> shares;         // every physics' part of the growth rate
   std::vector<ModeShare> without;        // the growth rate with one physics removed (unstable modes)
-  bool stable() const { return growth_rate_1_s < 0; }
+  // Neutral: |Re s| below 1e-9 |s|, a mode nothing damps (a suspension spring without
+  // its damper): neither stable nor growing.
+  bool neutral() const { return std::abs(growth_rate_1_s) <= 1e-9 * std::abs(s); }
+  bool stable() const { return growth_rate_1_s < 0 && !neutral(); }
+  bool unstable() const { return growth_rate_1_s > 0 && !neutral(); }
 };
 
 struct FilmCoefficients {

@@ -1,0 +1,179 @@
+// The modal analysis (hdisim modes, docs/physics/modes.md): a spring-mass on the
+// incompressible squeeze film of parallel plates against its closed form, and the
+// modes of the micro-trailing-pad slider against a time-domain run released from its
+// steady state (frequencies and growth rates from the run's history).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+
+#include "hdisim/assembly/slider_case.hpp"
+#include "hdisim/config/loader.hpp"
+#include "hdisim/dynamics/dynamic_run.hpp"
+#include "hdisim/dynamics/history.hpp"
+#include "hdisim/modes/modes_run.hpp"
+#include "hdisim/signal/damped_modes.hpp"
+
+namespace hdisim {
+namespace {
+
+PluginRegistry builtin_registry() {
+  PluginRegistry r;
+  r.scan(HDISIM_PLUGIN_DIR);
+  return r;
+}
+
+struct Analysis {
+  PluginRegistry registry = builtin_registry();
+  RunConfig config;
+  SliderCase c;
+  ModesRun r;
+  explicit Analysis(const std::string& toml)
+      : config(load_config_text(toml, "test", {}, registry)), c(make_case(config, registry)), r(run_modes(c, config)) {}
+  const Mode* find(const std::string& name) const {
+    for (const Mode& m : r.analysis.modes)
+      if (m.name == name) return &m;
+    return nullptr;
+  }
+};
+
+// The system shall find the mode of a spring-mass (heave only) on the squeeze film of
+// parallel plates (the disk at rest), which at these frequencies (squeeze number 0.02) is a
+// damper C = mu B L^3 / h^3 (finite-width factor 0.9368 for L/B = 1/4): m s^2 + C s +
+// k = 0, to 0.5 % in frequency and damping ratio.
+TEST(Modes, SpringMassOnTheSqueezeFilmOfParallelPlates) {
+  const double L = 1e-3, B = 4e-3, h = 10e-6, m = 1e-3, k = 1e3, mu = 1.806e-5;
+  char toml[2048];
+  std::snprintf(toml, sizeof toml, R"(
+[slider]
+length_m = %g
+width_m = %g
+thickness_m = 0.2e-3
+mass_kg = %g
+inertia_pitch_kg_m2 = 1e-10
+inertia_roll_kg_m2 = 1e-10
+inertia_yaw_kg_m2 = 1e-10
+[disk]
+rpm = 1e-6   # the disk all but at rest (rpm must be > 0): U = 2e-9 m/s
+[grid]
+nx = 101
+ny = 161
+refine_features = false
+[attitude]
+fh_m = %g
+pitch_rad = 0.0
+[slip]
+model = "continuum"
+[suspension]
+model = "linear"
+preload_N = 0.0
+stiffness_z_N_m = %g
+[modes]
+at = "attitude"
+dofs = "z"
+f_min_Hz = 10.0
+f_max_Hz = 1e4
+[output]
+plots = false
+)",
+                L, B, m, h, k);
+  const Analysis a(toml);
+  ASSERT_EQ(a.r.analysis.modes.size(), 1u);
+  const Mode& md = a.r.analysis.modes[0];
+  double series = 0;
+  for (int n = 1; n < 200; n += 2) series += std::tanh(n * M_PI * B / (2 * L)) / std::pow(n, 5);
+  const double C = mu * B * L * L * L / (h * h * h) * (1 - 192 * L / (std::pow(M_PI, 5) * B) * series);
+  const double zeta = C / (2 * std::sqrt(k * m)), f = std::sqrt(k / m) * std::sqrt(1 - zeta * zeta) / (2 * M_PI);
+  std::printf("spring-mass on squeeze film: f %.6g Hz (closed form %.6g), zeta %.6g (%.6g)\n", md.frequency_Hz, f,
+              md.damping_ratio, zeta);
+  EXPECT_EQ(md.name, "first pitch");  // the heave-pitch family, heave alone here
+  EXPECT_NEAR(md.frequency_Hz / f, 1.0, 5e-3);
+  EXPECT_NEAR(md.damping_ratio / zeta, 1.0, 5e-3);
+  EXPECT_TRUE(md.stable());
+  ASSERT_EQ(md.shares.size(), 3u);  // film pressure, air shear, suspension (no damper)
+  EXPECT_NEAR(md.shares[0].growth_rate_1_s / md.growth_rate_1_s, 1.0, 1e-6);
+}
+
+// The micro-trailing-pad slider out of contact (1.5 g) on a 41 x 41 grid: its first
+// pitch, roll and second pitch, which on this grid grows (the film's negative damping
+// there, docs/physics/modes.md).
+const char* kMtp = R"(
+[slider]
+abs = "@SRC@/configs/abs/femto_mtp_100um.toml"
+[grid]
+nx = 41
+ny = 41
+[solver]
+spacing_floor_m = 0.05e-9
+[attitude]
+fh_m = 15e-9
+pitch_rad = 1.8e-4
+[slip]
+model = "fk_wu_bogy"
+[suspension]
+model = "linear"
+preload_N = 0.0147
+yaw_stiffness_N_m_rad = 5e-4
+damping_x_N_s_m = 2e-3
+damping_y_N_s_m = 2e-3
+yaw_damping_N_m_s_rad = 1e-9
+[output]
+plots = false
+)";
+
+std::string mtp(const std::string& extra = "") {
+  std::string s = kMtp;
+  s.replace(s.find("@SRC@"), 5, HDISIM_SOURCE_DIR);
+  return s + extra;
+}
+
+// The system shall predict, from the linearised model, the frequencies (to 1 %) and
+// the growth or decay rates (to 10 %) that a run released from the steady state shows
+// (generalized-alpha without numerical damping, BDF2 film, dt 1e-8 s: omega dt <= 0.03).
+TEST(Modes, AgreeWithTheFreeResponseOfARun) {
+  const Analysis a(mtp());
+  const Mode *p1 = a.find("first pitch"), *r1 = a.find("roll"), *p2 = a.find("second pitch");
+  ASSERT_TRUE(p1 && r1 && p2);
+  EXPECT_TRUE(p2->unstable());
+  EXPECT_GT(p2->shares[0].growth_rate_1_s / p2->growth_rate_1_s, 0.9);  // film pressure drives it
+
+  PluginRegistry registry = builtin_registry();
+  const RunConfig config = load_config_text(
+      mtp("[dynamics]\ndt_s = 1e-8\nt_end_s = 4e-5\nspectral_radius = 1.0\nstart_in_plane = \"static\"\n"
+          "start_fh_offset_m = 2e-11\nstart_pitch_offset_rad = 2e-8\nstart_roll_offset_rad = 2e-8\n"
+          "force_tolerance = 1e-7\nfilm_tolerance = 1e-9\nprogress = false\ncheckpoint_every_s = 0\n"),
+      "test", {}, registry);
+  SliderCase c = make_case(config, registry);
+  const auto dir = std::filesystem::temp_directory_path() / ("hdisim_modes_run_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  DynamicRunSetup setup;
+  setup.dynamics = DynamicsOptions::from(config.section("dynamics"));
+  setup.steady = SteadyOptions::from(config.section("steady"));
+  setup.output_dir = dir;
+  const DynamicRunResult run = run_dynamics(c, setup);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const HistoryTable h = read_history(dir / "history.csv");
+  std::filesystem::remove_all(dir);
+  struct Check {
+    const Mode* mode;
+    const char* column;
+  };
+  for (const Check& k : {Check{p1, "pitch_rad"}, Check{p2, "pitch_rad"}, Check{r1, "roll_rad"}}) {
+    const auto found = signal::damped_modes(h.column(k.column), 1e-8, 9);
+    const signal::DampedMode* best = nullptr;
+    for (const auto& d : found)
+      if (!best || std::fabs(std::log(d.f_Hz / k.mode->frequency_Hz)) < std::fabs(std::log(best->f_Hz / k.mode->frequency_Hz)))
+        best = &d;
+    ASSERT_TRUE(best);
+    std::printf("%s: modes %.6g kHz, %.4g 1/s; run (%s) %.6g kHz, %.4g 1/s\n", k.mode->name.c_str(),
+                k.mode->frequency_Hz * 1e-3, k.mode->growth_rate_1_s, k.column, best->f_Hz * 1e-3,
+                best->growth_rate_1_s);
+    EXPECT_NEAR(best->f_Hz / k.mode->frequency_Hz, 1.0, 0.01) << k.mode->name;
+    EXPECT_NEAR(best->growth_rate_1_s / k.mode->growth_rate_1_s, 1.0, 0.1) << k.mode->name;
+  }
+}
+
+}  // namespace
+}  // namespace hdisim
