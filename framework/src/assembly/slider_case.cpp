@@ -23,7 +23,7 @@ Chosen<Interface> choose(const RunConfig& config, const PluginRegistry& registry
 
 }  // namespace
 
-SliderCase make_case(const RunConfig& config, const PluginRegistry& registry) {
+SliderCase make_case(const RunConfig& config, const PluginRegistry& registry, CaseUse use) {
   check_case_inputs(config);
   SliderCase c;
   c.config_path = config.path;
@@ -44,7 +44,11 @@ SliderCase make_case(const RunConfig& config, const PluginRegistry& registry) {
 
   const auto config_dir = config.path.empty() ? std::filesystem::current_path() : config.path.parent_path();
   c.geometry = make_geometry(c.slider, config_dir);
-  Grid grid = build_grid(*c.geometry, GridSpec::from(config.section("grid")));
+  const GridSpec spec = GridSpec::from(config.section("grid"));
+  const EdgeLayers edges = use == CaseUse::dynamic
+                               ? squeeze_edge_layers(*c.geometry, c.air, c.attitude, spec.squeeze_frequency_Hz)
+                               : EdgeLayers{};
+  Grid grid = build_grid(*c.geometry, spec, edges);
   ReynoldsOptions reynolds = ReynoldsOptions::from(config.section("solver"));
   reynolds.shear = ShearOptions::from(config.section("shear"));
   c.solver = std::make_unique<BearingSolver>(std::move(grid), *c.geometry, c.air, c.disk, *c.slip.object,

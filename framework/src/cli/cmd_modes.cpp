@@ -31,7 +31,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   if (const auto at = args.value("at")) config.origins["modes.at"] = {"--at " + *at, 0, 0};
   ResultDir results(config, "modes");
   return results.run([&] {
-    SliderCase c = make_case(config, registry);
+    SliderCase c = make_case(config, registry, CaseUse::dynamic);
     const ModesRun r = run_modes(c, config);
     const auto dir = results.staging();
     modes_json(r, c).write(dir / "modes.json");

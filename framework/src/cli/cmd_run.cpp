@@ -129,7 +129,7 @@ io::Json stats_of(const std::vector<double>& x, double dt) {
 
 int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir& results, bool resume,
              std::ostream& out) {
-  SliderCase c = make_case(config, registry);
+  SliderCase c = make_case(config, registry, CaseUse::dynamic);
   DynamicRunSetup setup;
   setup.dynamics = DynamicsOptions::from(config.section("dynamics"));
   setup.steady = SteadyOptions::from(config.section("steady"));

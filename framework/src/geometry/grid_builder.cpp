@@ -31,6 +31,12 @@ ParamList GridSpec::params() {
   p.reals("refine_y_factor", std::vector<double>{}, "1",
           "Node density in each refine_y_m band relative to the uniform grid, one per band.")
       .min(1.0);
+  p.real("squeeze_frequency_Hz", 1e6, "Hz",
+         "run and modes: nodes are clustered at the slider's outer edges so that the squeeze film's edge "
+         "layer at this frequency, h sqrt(p_a / (12 mu 2 pi f)) with h the edge's spacing at [attitude], gets "
+         "two cells (the air-bearing modes' stiffness and damping come from it, docs/physics/modes.md). 0: no "
+         "such clustering. steady and pressure have no squeeze term and ignore it.")
+      .non_negative();
   return p;
 }
 
@@ -82,6 +88,7 @@ GridSpec GridSpec::read(const Params& p) {
   s.refine_x_factor = p.reals("refine_x_factor");
   s.refine_y_m = p.reals("refine_y_m");
   s.refine_y_factor = p.reals("refine_y_factor");
+  s.squeeze_frequency_Hz = p.real("squeeze_frequency_Hz");
   return s;
 }
 
@@ -180,13 +187,31 @@ class Spacing {
 
 }  // namespace
 
+namespace {
+
+std::vector<double> stretched(double lo, double hi, std::size_t n, const std::vector<double>& features,
+                              double feature_ratio, const std::vector<double>& bands, const std::vector<double>& factors,
+                              double growth_ratio, double max_spacing_ratio, double lo_spacing, double hi_spacing);
+
+}  // namespace
+
 std::vector<double> stretched_nodes(double lo, double hi, std::size_t n, const std::vector<double>& features,
                                     double feature_ratio, const std::vector<double>& bands,
                                     const std::vector<double>& factors, double growth_ratio,
                                     double max_spacing_ratio) {
+  return stretched(lo, hi, n, features, feature_ratio, bands, factors, growth_ratio, max_spacing_ratio, 0, 0);
+}
+
+namespace {
+
+std::vector<double> stretched(double lo, double hi, std::size_t n, const std::vector<double>& features,
+                              double feature_ratio, const std::vector<double>& bands, const std::vector<double>& factors,
+                              double growth_ratio, double max_spacing_ratio, double lo_spacing, double hi_spacing) {
   if (n < 2 || !(hi > lo)) throw std::invalid_argument("stretched_nodes: need n >= 2 and hi > lo");
   const double hu = (hi - lo) / double(n - 1);
   std::vector<Attractor> att;
+  if (lo_spacing > 0 && lo_spacing < hu) att.push_back({lo, lo, lo_spacing});
+  if (hi_spacing > 0 && hi_spacing < hu) att.push_back({hi, hi, hi_spacing});
   for (double f : features)
     if (f >= lo && f <= hi) att.push_back({f, f, hu / feature_ratio});
   for (std::size_t k = 0; k < factors.size(); ++k) {
@@ -231,7 +256,33 @@ std::vector<double> stretched_nodes(double lo, double hi, std::size_t n, const s
   return sp.nodes(n);
 }
 
-Grid build_grid(const RecessMap& geometry, const GridSpec& spec) {
+}  // namespace
+
+EdgeLayers squeeze_edge_layers(const RecessMap& geometry, const AirProperties& air, const Attitude& a, double f_Hz) {
+  EdgeLayers e;
+  if (!(f_Hz > 0)) return e;
+  const double L = geometry.length_m(), B = geometry.width_m();
+  const double factor = std::sqrt(air.pressure_Pa / (12 * air.viscosity_Pa_s * 2 * M_PI * f_Hz));
+  // The smallest spacing along an edge, sampled finely (floored at 1 nm: a touching
+  // edge is not resolved by any grid).
+  auto smallest = [&](bool along_x, double fixed) {
+    constexpr int kSamples = 2001;
+    double h = INFINITY;
+    for (int k = 0; k < kSamples; ++k) {
+      const double t = double(k) / (kSamples - 1);
+      const double x = along_x ? t * L : fixed, y = along_x ? fixed : (t - 0.5) * B;
+      h = std::min(h, a.plane_spacing_m(L, x, y) + geometry.depth_m(x, y));
+    }
+    return std::max(h, 1e-9);
+  };
+  e.leading_m = 0.5 * factor * smallest(false, 0.0);
+  e.trailing_m = 0.5 * factor * smallest(false, L);
+  e.inner_m = 0.5 * factor * smallest(true, -0.5 * B);
+  e.outer_m = 0.5 * factor * smallest(true, 0.5 * B);
+  return e;
+}
+
+Grid build_grid(const RecessMap& geometry, const GridSpec& spec, const EdgeLayers& edges) {
   if (spec.nx < 5 || spec.ny < 5) throw std::invalid_argument("[grid] nx and ny must be at least 5");
   const double L = geometry.length_m(), B = geometry.width_m();
   if (auto problem = spec.problem(L, B)) throw std::invalid_argument("[grid] " + problem->message);
@@ -243,10 +294,10 @@ Grid build_grid(const RecessMap& geometry, const GridSpec& spec) {
     fx.push_back(L);
   }
   Grid g;
-  g.x_m = stretched_nodes(0.0, L, spec.nx, fx, spec.feature_ratio, spec.refine_x_m, spec.refine_x_factor,
-                          spec.growth_ratio, spec.max_spacing_ratio);
-  g.y_m = stretched_nodes(-0.5 * B, 0.5 * B, spec.ny, fy, spec.feature_ratio, spec.refine_y_m, spec.refine_y_factor,
-                          spec.growth_ratio, spec.max_spacing_ratio);
+  g.x_m = stretched(0.0, L, spec.nx, fx, spec.feature_ratio, spec.refine_x_m, spec.refine_x_factor,
+                    spec.growth_ratio, spec.max_spacing_ratio, edges.leading_m, edges.trailing_m);
+  g.y_m = stretched(-0.5 * B, 0.5 * B, spec.ny, fy, spec.feature_ratio, spec.refine_y_m, spec.refine_y_factor,
+                    spec.growth_ratio, spec.max_spacing_ratio, edges.inner_m, edges.outer_m);
   g.compute_areas();
   return g;
 }

@@ -56,7 +56,12 @@ struct SliderCase {
   const Grid& grid() const { return solver->grid(); }
 };
 
-SliderCase make_case(const RunConfig& config, const PluginRegistry& registry);
+// What the case is for: a dynamic one (run, modes) clusters its grid at the outer
+// edges for the squeeze film's edge layers ([grid] squeeze_frequency_Hz); a steady
+// one (steady, pressure, geometry, check) has no squeeze term.
+enum class CaseUse { steady, dynamic };
+
+SliderCase make_case(const RunConfig& config, const PluginRegistry& registry, CaseUse use = CaseUse::steady);
 
 // The problem `hdisim steady` solves for this case: the air bearing, the surface
 // physics, against the suspension, with the load point on the slider's back.

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "hdisim/core/air.hpp"
+#include "hdisim/core/attitude.hpp"
 #include "hdisim/core/grid.hpp"
 #include "hdisim/geometry/recess_map.hpp"
 #include "hdisim/params.hpp"
@@ -31,6 +33,9 @@ struct GridSpec {
   std::vector<double> refine_x_factor;  // one density factor per x band
   std::vector<double> refine_y_m;
   std::vector<double> refine_y_factor;
+  // Dynamic commands (run, modes): cluster nodes at the outer edges to resolve the
+  // squeeze film's edge layer at this frequency (0: none). See squeeze_edge_layers.
+  double squeeze_frequency_Hz = 1e6;
 
   static ParamList params();  // the [grid] section
   // The values as given, unchecked.
@@ -48,8 +53,22 @@ struct GridSpec {
   std::optional<Problem> problem(double length_m = 0, double width_m = 0) const;
 };
 
-// Throws std::invalid_argument for a spec with a problem() on this geometry.
-Grid build_grid(const RecessMap& geometry, const GridSpec& spec);
+// Target spacing at each outer edge of the slider (0: no layer to resolve there).
+struct EdgeLayers {
+  double leading_m = 0, trailing_m = 0, inner_m = 0, outer_m = 0;  // x = 0, x = L, y = -B/2, y = B/2
+};
+
+// The squeeze film's edge layers at frequency f: where the ambient pressure of an
+// edge still reaches into a film too fast to flow, over delta = h sqrt(p_a / (12 mu
+// 2 pi f)) (the film is trapped gas beyond it: L / sqrt(sigma) with sigma = 12 mu w
+// L^2 / (p_a h^2)), h the smallest spacing along the edge at `attitude`. Each layer is
+// given two cells (spacing delta / 2); zeros for f = 0.
+EdgeLayers squeeze_edge_layers(const RecessMap& geometry, const AirProperties& air, const Attitude& attitude,
+                               double f_Hz);
+
+// Throws std::invalid_argument for a spec with a problem() on this geometry. `edges`:
+// refinement at the outer edges on top of the spec's (dynamic commands).
+Grid build_grid(const RecessMap& geometry, const GridSpec& spec, const EdgeLayers& edges = {});
 
 // One direction of the grid: n nodes from lo to hi (both included). `features` are
 // lines refined to (hi - lo)/(n - 1)/feature_ratio; `bands` are [lo, hi] pairs with
