@@ -129,11 +129,28 @@ TEST(CmlExport, RefusesWhatCmlCannotExpressAtTheConfigLine) {
   auto r = run({"export", "cml", (fs::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml").string(), "-o",
                 out.string()});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("femto_mtp.toml:56: [slip] model: CML Air's files cannot express this: CML Air has no such "
+  int model_line = 0;  // where the config chooses its slip model
+  {
+    std::ifstream config(fs::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml");
+    std::string line;
+    for (int n = 1; std::getline(config, line); ++n)
+      if (line.rfind("model = \"fk_wu_bogy\"", 0) == 0) model_line = n;
+  }
+  EXPECT_NE(r.err.find("femto_mtp.toml:" + std::to_string(model_line) +
+                       ": [slip] model: CML Air's files cannot express this: CML Air has no such "
                        "slip model: expected one of continuum, first_order, second_order, fukui_kaneko, "
-                       "wu_bogy_first, wu_bogy_second (CML imodel 0, 1, 2, 3, 11, 22), got \"fk_wu_bogy\""),
+                       "wu_bogy_first, wu_bogy_second (CML imodel 0, 1, 2, 3, 11, 22), got \"fk_wu_bogy\"; choose one "
+                       "of them (e.g. --set slip.model=fukui_kaneko)"),
             std::string::npos)
       << r.err;
+  // CML's own laws, each one --set away in the config: then it can.
+  r = run({"export", "cml", (fs::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml").string(), "--set",
+           "slip.model=fukui_kaneko", "--set", "contact.model=greenwood_williamson", "--set",
+           "adhesion.model=lennard_jones", "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "Run.dat"));
+  fs::remove(out / "Run.dat");
+  fs::remove(out / "Rail.dat");
   EXPECT_FALSE(fs::exists(out / "Run.dat"));
   r = run({"export", "cml", (kData / "femto_mtp_fk.toml").string(), "--set", "slip.table=fit1990", "-o",
            out.string()});

@@ -161,10 +161,15 @@ TEST(ConfigErrors, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(failure("", {"slip.model=fixture_lnear"}).message,
             "--set slip.model=fixture_lnear: error: [slip] unknown slip model 'fixture_lnear'; did you mean "
             "'fixture_linear'? valid slip models: fixture_linear");
-  EXPECT_EQ(failure("", {"rpm=3"}).message, "--set rpm=3: error: expected SECTION.KEY=VALUE");
-  EXPECT_EQ(failure("", {"disk.rpm"}).message, "--set disk.rpm: error: expected SECTION.KEY=VALUE");
+  const std::string forms =
+      "expected SECTION.KEY=VALUE (or KIND.MODEL.KEY=VALUE for a parameter of one model of a plugin section)";
+  EXPECT_EQ(failure("", {"rpm=3"}).message, "--set rpm=3: error: " + forms);
+  EXPECT_EQ(failure("", {"disk.rpm"}).message, "--set disk.rpm: error: " + forms);
   EXPECT_EQ(failure("", {"a.b.c=1"}).message,
-            "--set a.b.c=1: error: expected SECTION.KEY=VALUE with one section and one key");
+            "--set a.b.c=1: error: " + forms +
+                ", got 'a.b.c'; [a] is not a plugin section (slip, suspension, contact, adhesion, friction, disk_profile)");
+  EXPECT_EQ(failure("", {"slip.a.b.c=1"}).message, "--set slip.a.b.c=1: error: " + forms + ", got 'slip.a.b.c'");
+  EXPECT_EQ(failure("", {"slip..c=1"}).message, "--set slip..c=1: error: " + forms + ", got 'slip..c'");
   f = failure("", {"grid.refine_x_m=[1,"});
   EXPECT_EQ(f.message.rfind("--set grid.refine_x_m=[1,: error: malformed TOML value '[1,': ", 0), 0u) << f.message;
   EXPECT_EQ(failure("air = 3\n", {"air.pressure_Pa=1"}).message,

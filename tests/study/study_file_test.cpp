@@ -160,7 +160,7 @@ TEST(StudyFile, MalformedStudiesNameTheLine) {
             "s.toml:3:1: error: [axis] must be an array of tables: write each one as [[axis]]");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"nx\"\nvalues = [1]\n"),
             "s.toml:4:7: error: [[axis]] key: expected SECTION.KEY (a config section and one of its keys, e.g. "
-            "\"grid.nx\"), got \"nx\"");
+            "\"grid.nx\"; KIND.MODEL.KEY for one model's parameter), got \"nx\"");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nx\"\nvalues = []\n"),
             "s.toml:5:10: error: [[axis]] grid.nx: expected `values`, a non-empty array of the values it takes, got "
             "array []");
@@ -188,8 +188,11 @@ TEST(StudyFile, MalformedStudiesNameTheLine) {
   EXPECT_EQ(failure(header() + axis, false, {"grid.nx=97"}),
             "--set grid.nx=97: error: grid.nx is an axis of this study (s.toml:4:7): its values come from the axis");
   EXPECT_EQ(failure(header() + "[set]\nnx = 97\n" + axis),
-            "s.toml:4:1: error: [set] 'nx': expected SECTION.KEY = value (a config section and one of its keys), got "
-            "integer 97");
+            "s.toml:4:1: error: [set] 'nx': expected SECTION.KEY = value (a config section and one of its keys, or "
+            "KIND.MODEL.KEY for a parameter of one model of a plugin section), got integer 97");
+  EXPECT_EQ(failure(header() + "[set]\ngrid.x.nx = 97\n" + axis),
+            "s.toml:4:6: error: [set] grid.x: expected SECTION.KEY = value (a config section and one of its keys, or "
+            "KIND.MODEL.KEY for a parameter of one model of a plugin section), got a deeper table");
   EXPECT_EQ(failure(header() + axis + "[[case]]\nwhere = { grid.ny = 65 }\nset = { disk.rpm = 1.0 }\n"),
             "s.toml:7:16: error: [[case]] where: grid.ny is not an axis of this study; did you mean 'grid.nx'? axes: "
             "grid.nx");
@@ -223,21 +226,19 @@ TEST(StudyFile, CaseConfigErrorsAreTheCheckersMessagesAtTheStudyLine) {
                 .substr(0, 57),
             "s.toml:4:6: error: unknown section [slpi]; did you mean [");
   // A problem in the base config that a case's value exposes: reported in the base
-  // config, with a note naming the case.
-  const std::string m = failure(header() + "[[axis]]\nkey = \"slip.model\"\nvalues = [\"first_order\"]\n", true);
-  int cutoff_line = 0;  // where the base config sets [slip] cutoff_m
-  {
-    std::ifstream base(std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml");
-    std::string line;
-    for (int n = 1; std::getline(base, line); ++n)
-      if (line.rfind("cutoff_m", 0) == 0) cutoff_line = n;
-  }
-  ASSERT_GT(cutoff_line, 0);
-  EXPECT_NE(m.find("femto_mtp.toml:" + std::to_string(cutoff_line) +
-                   ":1: error: [slip] unknown key 'cutoff_m'; valid keys: model\n"
-                   "s.toml:5:11: note: in case 'first_order' (slip.model = \"first_order\")"),
-            std::string::npos)
-      << m;
+  // config, with a note naming the case. (Unused, the same table is a warning only.)
+  const fs::path base = write("base.toml", "[slip]\nmodel = \"first_order\"\n[slip.fk_wu_bogy]\ncutoff_m = -1e-9\n");
+  const std::string own_base = "[study]\nbase = \"" + base.string() + "\"\n";
+  EXPECT_EQ(failure(own_base + "[[axis]]\nkey = \"slip.model\"\nvalues = [\"first_order\", \"fk_wu_bogy\"]\n", true),
+            "base.toml:4:12: error: [slip.fk_wu_bogy] cutoff_m: expected a value > 0, got -1e-09\n"
+            "s.toml:5:26: note: in case 'fk_wu_bogy' (slip.model = \"fk_wu_bogy\")");
+  // The shipped config swaps every slip law (its FK / Wu-Bogy cutoff is that model's own).
+  const Study laws = load(header() + "[[axis]]\nkey = \"slip.model\"\nvalues = [\"first_order\", \"fukui_kaneko\"]\n"
+                                     "[set]\nslip.fk_wu_bogy.cutoff_m = 0.25e-9\n");
+  hdisim::PluginRegistry registry;
+  registry.scan(HDISIM_PLUGIN_DIR);
+  EXPECT_NO_THROW(hdisim::study::check_cases(laws, registry));
+  EXPECT_EQ(texts(laws.cases[0]).front(), "slip.fk_wu_bogy.cutoff_m=2.5e-10");
   // What only building the case finds (a missing ABS file), with the same note.
   const std::string abs = failure(header() + "[[axis]]\nkey = \"slider.abs\"\nvalues = [\"abs/none.toml\"]\n", true);
   EXPECT_NE(abs.find("s.toml:5:11: error: [slider] abs: cannot read the ABS geometry file '"),

@@ -220,7 +220,7 @@ CmlExport cml_from_config(const RunConfig& config, const PluginRegistry& registr
     refuse("slip", "model",
            "CML Air has no such slip model: expected one of continuum, first_order, second_order, fukui_kaneko, "
            "wu_bogy_first, wu_bogy_second (CML imodel 0, 1, 2, 3, 11, 22), got \"" + slip->name +
-               "\"; set [slip] model to one of them (in a copy of the config: its own keys go with it)");
+               "\"; choose one of them (e.g. --set slip.model=fukui_kaneko)");
   if (slip->name == "fukui_kaneko" && slip->params.has("table") && slip->params.string("table") != "exact")
     refuse("slip", "table",
            "CML Air interpolates a table of the exact Fukui-Kaneko solution: expected \"exact\", got \"" +

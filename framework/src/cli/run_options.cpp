@@ -1,5 +1,7 @@
 #include "hdisim/cli/run_options.hpp"
 
+#include <iostream>
+
 #include "hdisim/config/loader.hpp"
 
 namespace hdisim::cli {
@@ -46,6 +48,7 @@ RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry) {
   if (dir) overrides.push_back("output.dir=" + toml_string(*dir));
   RunConfig config = load_config(args.positional(0), overrides, registry);
   if (dir) config.origins["output.dir"] = {"-o " + *dir, 0, 0};
+  for (const auto& w : config.warnings) std::cerr << w << "\n";
   return config;
 }
 

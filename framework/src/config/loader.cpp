@@ -25,6 +25,7 @@ struct Loader {
   const toml::table& root;
   fs::path base_dir;  // relative paths in the config are read from here
   PluginRegistry& registry;
+  std::map<std::string, std::string> file_models;  // by kind: the model the file names, before overrides
   RunConfig out;
 
   void check_known_table(const std::string& name, const toml::node& node) {
@@ -77,7 +78,7 @@ struct Loader {
   void load_framework_section(const FrameworkSection& s) {
     const ParamList declared = s.params();
     out.sections[s.name] =
-        with_absolute_paths(validate_section({s.name, root[s.name].as_table(), {}}, declared, diag, &out.origins), declared);
+        with_absolute_paths(validate_section({s.name, root[s.name].as_table(), {}, {}}, declared, diag, &out.origins), declared);
   }
 
   std::string unknown_model_message(const PluginSection& s, const PluginKind& k, const std::string& model,
@@ -93,21 +94,31 @@ struct Loader {
     return msg;
   }
 
+  // A plugin section holds `model`, the flat keys (parameters of the model the file
+  // names, or of the one in use when it names none; a flat key written by an override
+  // is the model in use's) and one sub-table of parameters per model.
   void load_plugin_section(const PluginSection& s) {
     const toml::table* t = root[s.kind].as_table();
     const PluginKind& k = *find_plugin_kind(s.kind);
     const bool optional_physics = !s.default_model.has_value();
     const std::string dotted = s.kind + "." + kModelKey;
-    if (!t) {
-      // A default is used only when present: an installation without the default
-      // plugin can still check configs for the physics it has.
-      if (s.default_model && registry.find(s.kind, *s.default_model))
-        choose(s, *s.default_model, nullptr);
-      return;
-    }
-    const toml::node* model_node = t->get(kModelKey);
+    std::vector<std::string> flat;
+    std::vector<std::string> model_tables;
+    if (t)
+      for (const auto& [key, node] : in_source_order(*t)) {
+        if (key == kModelKey) continue;
+        (node->is_table() ? model_tables : flat).push_back(key);
+      }
+    const toml::node* model_node = t ? t->get(kModelKey) : nullptr;
     std::string model;
-    if (!model_node) {
+    bool off = false;
+    if (!model_node && flat.empty()) {
+      // No section, or only models' parameters: the default when present (an
+      // installation without the default plugin can still check configs for the
+      // physics it has), else the physics is off.
+      off = !(s.default_model && registry.find(s.kind, *s.default_model));
+      model = off ? kModelNone : *s.default_model;
+    } else if (!model_node) {
       if (!s.default_model)
         diag.fail(s.kind, t->source(),
                   "[" + s.kind + "] missing required key 'model'; valid " + k.noun + "s: " +
@@ -119,24 +130,98 @@ struct Loader {
       diag.fail(dotted, model_node->source(),
                 "[" + s.kind + "] model: expected a string naming a " + k.noun + ", got " + describe(*model_node));
     }
-    if (optional_physics && model == kModelNone) {
-      for (const auto& [key, node] : in_source_order(*t))
-        if (key != kModelKey)
+    const auto named = file_models.find(s.kind);
+    const std::string file_model = named != file_models.end() ? named->second : model;
+    auto owner = [&](const std::string& key) {
+      return diag.from_override(s.kind + "." + key) ? model : file_model;
+    };
+
+    off = off || (optional_physics && model == kModelNone);
+    if (off) {
+      for (const auto& key : flat)
+        if (owner(key) == kModelNone)
           diag.fail(s.kind + "." + key, key_region(*t, key),
                     "[" + s.kind + "] key '" + key + "' has no effect with model = \"none\"; remove it or choose a " +
                         k.noun);
-      return;
+    } else {
+      if (!registry.find(s.kind, model)) {
+        const auto where = model_node ? model_node->source() : t->source();
+        diag.fail(model_node ? dotted : s.kind, where, unknown_model_message(s, k, model, optional_physics));
+      }
+      for (const auto& key : flat)
+        if (owner(key) == model) refuse_other_models_key(s, *t, key, model);
+      choose(s, model, model_parts(s, t, model, owner, flat));
     }
-    if (!registry.find(s.kind, model)) {
-      const auto where = model_node ? model_node->source() : t->source();
-      diag.fail(model_node ? dotted : s.kind, where, unknown_model_message(s, k, model, optional_physics));
-    }
-    choose(s, model, t);
+    // The other models' parameters: checked, but only a warning (they are not used).
+    std::set<std::string> others(model_tables.begin(), model_tables.end());
+    for (const auto& key : flat)
+      if (owner(key) != model) others.insert(owner(key));
+    others.erase(model);
+    for (const auto& other : others) check_unused_model(s, k, t, other, model, owner, flat);
   }
 
-  void choose(const PluginSection& s, const std::string& model, const toml::table* t) {
+  // The tables holding `model`'s parameters: its flat keys, then its sub-table.
+  template <class Owner>
+  std::vector<SectionRef> model_parts(const PluginSection& s, const toml::table* t, const std::string& model,
+                                      const Owner& owner, const std::vector<std::string>& flat) const {
+    std::set<std::string> own;
+    for (const auto& key : flat)
+      if (owner(key) == model) own.insert(key);
+    std::vector<SectionRef> parts;
+    parts.push_back({s.kind, t, {kModelKey}, [own](const std::string& key) { return own.count(key) != 0; }});
+    const toml::table* sub = t ? (*t)[model].as_table() : nullptr;
+    parts.push_back({s.kind + "." + model, sub, {}, {}});
+    return parts;
+  }
+
+  // A flat key that `model` does not declare but another model of the kind does: the
+  // usual unknown-key message would not say where it belongs.
+  void refuse_other_models_key(const PluginSection& s, const toml::table& t, const std::string& key,
+                               const std::string& model) const {
+    if (registry.find(s.kind, model)->params.find(key)) return;
+    std::vector<std::string> declaring;
+    for (const auto& name : registry.names(s.kind))
+      if (registry.find(s.kind, name)->params.find(key)) declaring.push_back(name);
+    if (declaring.empty()) return;  // the usual message, with its did-you-mean
+    std::vector<std::string> valid{kModelKey};
+    for (const auto& spec : registry.find(s.kind, model)->params.specs()) valid.push_back(spec.name);
+    std::sort(valid.begin(), valid.end());
+    diag.fail(s.kind + "." + key, key_region(t, key),
+              "[" + s.kind + "] unknown key '" + key + "' for model \"" + model + "\"; valid keys: " + join(valid) +
+                  "; '" + key + "' is a parameter of " + join(declaring, " and ") + ": give it in [" + s.kind + "." +
+                  declaring.front() + "] to keep it for that model");
+  }
+
+  template <class Owner>
+  void check_unused_model(const PluginSection& s, const PluginKind& k, const toml::table* t, const std::string& other,
+                          const std::string& model, const Owner& owner, const std::vector<std::string>& flat) {
+    const std::string unused = " (not used: the " + std::string(k.noun) + " is \"" + model + "\")";
+    const PluginRecord* r = registry.find(s.kind, other);
+    try {
+      if (!r) {
+        const toml::node* sub = t->get(other);
+        const auto where = sub ? key_region(*t, other) : toml::source_region{};
+        const auto valid = registry.names(s.kind);
+        diag.fail(s.kind + "." + other, where,
+                  "[" + s.kind + "." + other + "] no " + k.noun + " '" + other + "' is loaded, so its parameters are not "
+                  "checked" + did_you_mean_then(other, valid, "valid " + std::string(k.noun) + "s: " + join(valid)));
+      }
+      validate_sections(model_parts(s, t, other, owner, flat), r->params, diag, nullptr);
+    } catch (const ConfigError& e) {
+      std::string text = e.what();
+      const std::string tag = ": error: ";
+      if (auto at = text.find(tag); at != std::string::npos) text.replace(at, tag.size(), ": warning: ");
+      out.warnings.push_back(text + unused);
+    }
+  }
+
+  void choose(const PluginSection& s, const std::string& model, const std::vector<SectionRef>& parts) {
     const PluginRecord* r = registry.find(s.kind, model);
-    Params p = with_absolute_paths(validate_section({s.kind, t, {kModelKey}}, r->params, diag, &out.origins), r->params);
+    Params p = with_absolute_paths(validate_sections(parts, r->params, diag, &out.origins), r->params);
+    // Code names a parameter by KIND.KEY wherever it was written.
+    for (const auto& spec : r->params.specs())
+      if (auto it = out.origins.find(s.kind + "." + model + "." + spec.name); it != out.origins.end())
+        out.origins[s.kind + "." + spec.name] = it->second;
     out.plugins[s.kind] = PluginChoice{s.kind, model, std::move(p)};
   }
 
@@ -166,14 +251,24 @@ struct Loader {
   std::set<std::string> done;
 };
 
+// By kind, the model each plugin section of the file names (its flat keys are that model's).
+std::map<std::string, std::string> file_models(const toml::table& root) {
+  std::map<std::string, std::string> named;
+  for (const auto& s : plugin_sections())
+    if (const toml::table* t = root[s.kind].as_table())
+      if (const auto* model = t->get_as<std::string>(kModelKey)) named[s.kind] = model->get();
+  return named;
+}
+
 RunConfig load(std::string_view text, const std::string& source_name, const fs::path& file,
                const std::vector<std::string>& overrides, PluginRegistry& registry,
                const std::vector<OverrideOrigin>& origins) {
   toml::table root = parse_toml(text, source_name);
   Diagnostics diag(source_name);
+  const auto named = file_models(root);
   apply_overrides(root, overrides, diag, origins);
   const fs::path base = file.empty() ? fs::current_path() : fs::absolute(file).parent_path();
-  Loader loader{diag, root, base, registry, {}, {}};
+  Loader loader{diag, root, base, registry, named, {}, {}};
   RunConfig config = loader.run();
   config.path = file;
   config.source = source_name;

@@ -1,7 +1,10 @@
 #include "overrides.hpp"
 
+#include <algorithm>
+
 #include "hdisim/config/loader.hpp"
 #include "hdisim/config/schema.hpp"
+#include "hdisim/plugin/suggest.hpp"
 #include "toml_values.hpp"
 
 namespace hdisim::config_detail {
@@ -35,6 +38,21 @@ toml::table parse_value(const std::string& text, const OverrideOrigin& origin, c
   return t;
 }
 
+// The table `name` of `parent` (created when absent, recorded as written by the override).
+toml::table* sub_table(toml::table& parent, const std::string& name, const std::string& text,
+                       const OverrideOrigin& origin, Diagnostics& diag, const std::string& prefix = "") {
+  toml::node* existing = parent.get(name);
+  if (!existing) {
+    parent.insert(name, toml::table{});
+    diag.set_override(prefix + name, text, origin);
+    existing = parent.get(name);
+  }
+  toml::table* table = existing->as_table();
+  if (!table)
+    bad_override(text, origin, "[" + prefix + name + "] is not a table in the config (it is " + describe(*existing) + ")");
+  return table;
+}
+
 }  // namespace
 
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides, Diagnostics& diag,
@@ -43,34 +61,28 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     const std::string& text = overrides[n];
     const OverrideOrigin origin = n < origins.size() ? origins[n] : OverrideOrigin{};
     const auto eq = text.find('=');
-    const auto dot = text.find('.');
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-      bad_override(text, origin, "expected SECTION.KEY=VALUE");
-    const std::string section = trim(text.substr(0, dot));
-    const std::string key = trim(text.substr(dot + 1, eq - dot - 1));
-    if (section.empty() || key.empty() || key.find('.') != std::string::npos)
-      bad_override(text, origin, "expected SECTION.KEY=VALUE with one section and one key");
-
-    toml::node* existing = root.get(section);
-    if (!existing) {
-      root.insert(section, toml::table{});
-      diag.set_override(section, text, origin);
-      existing = root.get(section);
+    const std::string forms = "expected SECTION.KEY=VALUE (or KIND.MODEL.KEY=VALUE for a parameter of one model of a "
+                              "plugin section)";
+    if (eq == std::string::npos || text.find('.') > eq) bad_override(text, origin, forms);
+    const std::string dotted = trim(text.substr(0, eq));
+    const auto path = parse_config_key(dotted);
+    if (!path) {
+      std::string why = forms + ", got '" + dotted + "'";
+      const auto first = dotted.find('.'), second = dotted.find('.', first + 1);
+      const bool three_parts = std::count(dotted.begin(), dotted.end(), '.') == 2 && first > 0 &&
+                               second > first + 1 && second + 1 < dotted.size();
+      if (three_parts && !find_plugin_section(dotted.substr(0, first))) {
+        std::vector<std::string> kinds;
+        for (const auto& p : plugin_sections()) kinds.push_back(p.kind);
+        why += "; [" + dotted.substr(0, dotted.find('.')) + "] is not a plugin section (" + join(kinds) + ")";
+      }
+      bad_override(text, origin, why);
     }
-    toml::table* table = existing->as_table();
-    if (!table)
-      bad_override(text, origin, "[" + section + "] is not a table in the config (it is " + describe(*existing) + ")");
+    toml::table* table = sub_table(root, path->section, text, origin, diag);
+    if (!path->model.empty()) table = sub_table(*table, path->model, text, origin, diag, path->section + ".");
     toml::table value = parse_value(text, origin, trim(text.substr(eq + 1)));
-    // `--set KIND.model=none` turns a physics off whatever the file set for it: the
-    // section's other keys go with it (a study or a quick check switches contact off
-    // without editing the file).
-    const auto* str = value.get("v")->as_string();
-    if (key == kModelKey && str && str->get() == kModelNone && find_plugin_section(section)) {
-      table->clear();
-      diag.set_override(section, text, origin);
-    }
-    value.get("v")->visit([&](auto& node) { table->insert_or_assign(key, std::move(node)); });
-    diag.set_override(section + "." + key, text, origin);
+    value.get("v")->visit([&](auto& node) { table->insert_or_assign(path->key, std::move(node)); });
+    diag.set_override(dotted, text, origin);
   }
 }
 

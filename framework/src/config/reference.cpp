@@ -58,9 +58,11 @@ run.toml:12:1: error: [slip] unknown key 'cutof_m'; did you mean 'cutoff_m'? val
 ```
 
 Any value can be overridden from the command line with `--set SECTION.KEY=VALUE`
-(repeatable, applied before validation). VALUE is TOML (`1e-9`, `true`, `[1, 2]`,
-`"text"`); a bare word is a string (`--set slip.model=first_order`). An error in an
-override names the override instead of a line. `-o DIR` is `--set output.dir=DIR`.
+(repeatable, applied before validation), a parameter of one model of a plugin section
+with `--set KIND.MODEL.KEY=VALUE` (`--set slip.fk_wu_bogy.cutoff_m=0.2e-9`). VALUE is
+TOML (`1e-9`, `true`, `[1, 2]`, `"text"`); a bare word is a string (`--set
+slip.model=first_order`). An error in an override names the override instead of a
+line. `-o DIR` is `--set output.dir=DIR`.
 
 Relative paths in a config (`[slider] abs`, `[plugins] search_path`) are read from
 the config file's folder.
@@ -73,11 +75,33 @@ Every framework section may be omitted; its defaults apply.
 
 const char* kPluginIntro = R"(## Plugin sections
 
-A plugin section chooses the model of one kind of physics with `model = "name"`; its
-other keys are that plugin's parameters, checked against the plugin's own
-declaration. A kind with a default model uses it when the section is absent; the
-others are off unless chosen (`model = "none"` also turns them off). The models
-below are the built-in plugins; plugins from `[plugins] search_path`,
+A plugin section chooses the model of one kind of physics with `model = "name"`. The
+parameters of a model go in a sub-table named after it, so that one config holds the
+parameters of several models and `--set KIND.model=NAME` swaps between them:
+
+```toml
+[contact]
+model = "influence_coefficient"
+[contact.influence_coefficient]
+offset_m = 1.2e-9
+[contact.greenwood_williamson]        # used with --set contact.model=greenwood_williamson
+asperity_mean_height_m = 0.5e-9
+```
+
+Every model's table is checked against that plugin's own declaration. Problems in
+the tables of the models not in use are warnings (on stderr, with their line): they
+do not stop the run, and they become errors when that model is chosen.
+
+The flat form, parameters beside `model` (`[slip] model = "fk_wu_bogy"`, `cutoff_m =
+0.3e-9`), is still read: they are the parameters of the model the file names (when
+it names none, of the model in use), so `--set slip.model=first_order` leaves them to
+`fk_wu_bogy`. A flat key given by `--set KIND.KEY=VALUE` is the model in use's. A key
+given both flat and in the same model's table is an error, unless one of the two is
+an override, which wins.
+
+A kind with a default model uses it when the section is absent (or holds only models'
+tables); the others are off unless chosen (`model = "none"` also turns them off). The
+models below are the built-in plugins; plugins from `[plugins] search_path`,
 `$HDISIM_PLUGIN_PATH` or `--plugin-path` are listed by `hdisim plugins`.
 
 )";
@@ -133,7 +157,9 @@ std::string configuration_reference(const PluginRegistry& registry) {
     if (names.empty()) os << "No built-in " << k.noun << "s.\n\n";
     for (const auto& name : names) {
       const PluginRecord& r = *registry.find(s.kind, name);
-      os << "#### model = \"" << r.name << "\"\n\n" << r.description << " (version " << r.version << ")\n\n";
+      os << "#### model = \"" << r.name << "\"\n\n" << r.description << " (version " << r.version << ")";
+      if (!r.params.specs().empty()) os << "; parameters in `[" << s.kind << "." << r.name << "]` (or beside `model`)";
+      os << "\n\n";
       table(os, r.params);
     }
   }

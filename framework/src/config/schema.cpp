@@ -42,7 +42,7 @@ const std::vector<PluginSection>& plugin_sections() {
       {kind::adhesion, std::nullopt, "Intermolecular adhesion pressure. Off unless a model is chosen."},
       {kind::friction, std::nullopt, "Friction traction in contact. Off unless a model is chosen."},
       {kind::disk_profile, std::nullopt,
-       "Disk surface profile (waviness, bumps, measured tracks). Flat disk unless a model is chosen."},
+       "Disk surface profile under the slider (a synthetic random track, a measured one). Flat disk unless a model is chosen."},
   };
   return sections;
 }
@@ -65,6 +65,21 @@ std::vector<std::string> section_names() {
   for (const auto& s : plugin_sections()) names.push_back(s.kind);
   std::sort(names.begin(), names.end());
   return names;
+}
+
+std::optional<ConfigKeyPath> parse_config_key(std::string_view dotted) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = dotted.find('.', start);
+    parts.emplace_back(dotted.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (parts.back().empty()) return std::nullopt;
+    if (dot == std::string_view::npos) break;
+    start = dot + 1;
+  }
+  if (parts.size() == 2) return ConfigKeyPath{parts[0], "", parts[1]};
+  if (parts.size() == 3 && find_plugin_section(parts[0])) return ConfigKeyPath{parts[0], parts[1], parts[2]};
+  return std::nullopt;
 }
 
 }  // namespace hdisim

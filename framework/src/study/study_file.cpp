@@ -53,10 +53,10 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
-bool is_dotted_pair(const std::string& s) {
-  const auto dot = s.find('.');
-  return dot != std::string::npos && dot > 0 && dot + 1 < s.size() && s.find('.', dot + 1) == std::string::npos;
-}
+bool is_config_key(const std::string& s) { return parse_config_key(s).has_value(); }
+
+const char* kKeyForms = "SECTION.KEY = value (a config section and one of its keys, or KIND.MODEL.KEY for a parameter "
+                        "of one model of a plugin section)";
 
 struct Entry {
   std::string dotted;
@@ -71,28 +71,30 @@ struct Reader {
 
   OverrideOrigin at(const toml::source_region& r) const { return origin(file, r); }
 
-  // SECTION.KEY = value entries, written as dotted keys (grid.nx = 97), section
-  // tables (grid = { nx = 97 }) or quoted keys ("grid.nx" = 97).
+  // SECTION.KEY = value entries (KIND.MODEL.KEY for one model's parameter), written
+  // as dotted keys (grid.nx = 97), section tables (grid = { nx = 97 }) or quoted keys
+  // ("grid.nx" = 97).
   std::vector<Entry> entries(const toml::table& t, const std::string& what) const {
     std::vector<Entry> out;
+    collect(t, "", what, out);
+    return out;
+  }
+
+  void collect(const toml::table& t, const std::string& prefix, const std::string& what, std::vector<Entry>& out) const {
     for (const auto& [k, v] : in_source_order(t)) {
+      const std::string dotted = prefix + k;
       if (const toml::table* sub = v->as_table()) {
-        for (const auto& [k2, v2] : in_source_order(*sub)) {
-          if (v2->is_table())
-            diag.fail(what, key_region(*sub, k2),
-                      what + " " + k + "." + k2 + ": expected SECTION.KEY = value (a config section and one of its "
-                      "keys), got a deeper table");
-          out.push_back({k + "." + k2, v2, key_region(*sub, k2)});
-        }
-      } else if (is_dotted_pair(k)) {
-        out.push_back({k, v, key_region(t, k)});
+        const bool deeper_allowed = prefix.empty() || (prefix.find('.') == prefix.size() - 1 &&
+                                                       find_plugin_section(prefix.substr(0, prefix.size() - 1)));
+        if (!deeper_allowed)
+          diag.fail(what, key_region(t, k), what + " " + dotted + ": expected " + kKeyForms + ", got a deeper table");
+        collect(*sub, dotted + ".", what, out);
+      } else if (is_config_key(dotted)) {
+        out.push_back({dotted, v, key_region(t, k)});
       } else {
-        diag.fail(what, key_region(t, k),
-                  what + " '" + k + "': expected SECTION.KEY = value (a config section and one of its keys), got " +
-                      describe(*v));
+        diag.fail(what, key_region(t, k), what + " '" + dotted + "': expected " + kKeyForms + ", got " + describe(*v));
       }
     }
-    return out;
   }
 
   const toml::table& table_entry(const toml::node& n, const std::string& what) const {
@@ -127,7 +129,7 @@ struct Reader {
   }
 
   void read_study(const toml::table* t) {
-    const Params p = validate_section({"study", t, {"metrics"}}, study_params(), diag);
+    const Params p = validate_section({"study", t, {"metrics"}, {}}, study_params(), diag);
     const fs::path base(p.string("base"));
     out.base = fs::absolute(base.is_absolute() ? base : fs::absolute(out.file).parent_path() / base).lexically_normal();
     if (!fs::is_regular_file(out.base)) {
@@ -163,7 +165,7 @@ struct Reader {
   }
 
   void read_slurm(const toml::table* t) {
-    const Params p = validate_section({"slurm", t, {}}, slurm_params(), diag);
+    const Params p = validate_section({"slurm", t, {}, {}}, slurm_params(), diag);
     out.slurm = {p.string("partition"), p.string("account"), p.string("extra"), long(p.integer("runtime_min")),
                  long(p.integer("mem_mb")), p.real("status_checks_per_s")};
   }
@@ -195,9 +197,10 @@ struct Reader {
     if (key->is_string()) a.keys = {key->as_string()->get()};
     else a.keys = strings(*key, "[[axis]] key");
     for (const auto& k : a.keys)
-      if (!is_dotted_pair(k))
+      if (!is_config_key(k))
         diag.fail("axis.key", key->source(),
-                  "[[axis]] key: expected SECTION.KEY (a config section and one of its keys, e.g. \"grid.nx\"), got \"" + k + "\"");
+                  "[[axis]] key: expected SECTION.KEY (a config section and one of its keys, e.g. \"grid.nx\"; "
+                  "KIND.MODEL.KEY for one model's parameter), got \"" + k + "\"");
     const toml::node* values = t.get("values");
     const toml::array* va = values ? values->as_array() : nullptr;
     if (!va || va->empty())

@@ -33,6 +33,9 @@ struct RunConfig {
   std::map<std::string, PluginChoice> plugins;       // by kind; absent kinds are off
   std::vector<std::filesystem::path> plugin_search_path;  // [plugins] search_path, resolved
   std::map<std::string, ValueOrigin> origins;        // by dotted key ("grid.nx"); defaults have none
+  // Problems with the parameters of models the config holds but does not use
+  // ("run.toml:60:1: warning: [slip.first_order] ..."): they do not stop a run.
+  std::vector<std::string> warnings;
 
   // Throws std::out_of_range naming the section when it is not a known section.
   const Params& section(const std::string& name) const;

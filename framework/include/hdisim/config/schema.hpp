@@ -7,14 +7,19 @@
 // Every framework section is present in a RunConfig, defaults filled, even when the
 // file omits it.
 //
-// Plugin section: a table naming a plugin of one kind with `model = "name"`; its other
-// keys are the plugin's declared parameters. With a default model the section may be
-// omitted (the default is used when loaded); without one, omitting it turns the
-// physics off, as does `model = "none"`.
+// Plugin section: a table naming a plugin of one kind with `model = "name"`. The
+// parameters of any model of the kind go in a sub-table named after it
+// ([slip.fk_wu_bogy] cutoff_m = ...), so that one config holds several models' and
+// `--set slip.model=NAME` swaps between them; the sub-tables of the models not chosen
+// are checked against their own plugin and reported as warnings. The flat form,
+// parameters beside `model`, belongs to the model the file names. With a default
+// model the section may be omitted (the default is used when loaded); without one,
+// omitting it turns the physics off, as does `model = "none"`.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hdisim/params.hpp"
@@ -48,5 +53,17 @@ inline constexpr const char* kModelNone = "none";
 
 // Every top-level name a config may use, sorted (for "valid sections: ...").
 std::vector<std::string> section_names();
+
+// A config key as `--set` and study files write it: SECTION.KEY, or KIND.MODEL.KEY for
+// a parameter in a plugin section's sub-table of one model (`slip.fk_wu_bogy.cutoff_m`).
+struct ConfigKeyPath {
+  std::string section;
+  std::string model;  // empty for SECTION.KEY
+  std::string key;
+  std::string table() const { return model.empty() ? section : section + "." + model; }
+};
+// nullopt unless `dotted` is one of the two forms (every part non-empty, three parts
+// only when the first names a plugin section).
+std::optional<ConfigKeyPath> parse_config_key(std::string_view dotted);
 
 }  // namespace hdisim
