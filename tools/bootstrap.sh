@@ -38,7 +38,7 @@ case "$mode" in
     echo "== main job: the seed's initial-excitation run (Fig. 3) of the femto micro-trailing-pad slider"
     echo "   in partial contact, on the 129 x 129 grid (under a minute on an idle 2-core machine;"
     echo "   configs/femto_mtp.toml's 257 x 257 is the converged one: drop the two --set to use it)"
-    build/bin/hdisim run configs/femto_mtp.toml --set grid.nx=129 --set grid.ny=129 -o out/femto_mtp
+    build/bin/hdisim run configs/femto_mtp.toml --set grid.nx=129 --set grid.ny=129   # into out/femto_mtp/run
     ;;
   test)
     echo "== test suite (Release, build/)"

@@ -16,6 +16,7 @@
 #include "hdisim/cli/command.hpp"
 #include "hdisim/cli/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/io/json.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 
 namespace {
@@ -233,6 +234,60 @@ TEST(ResultDirCommands, FailedGeometryRemovesTheEarlierMap) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(names_in(dir), (std::set<std::string>{".hdisim_geometry_files", "geometry_failure.json"}));
   EXPECT_NE(slurp(dir / "geometry_failure.json").find("\"cause\": \"geometry\""), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A config that does not load: the report goes where the command would have written
+// (-o, --set output.dir, the file's [output] dir), names the cause and the message,
+// and the results of the earlier run stay (nothing ran that could replace them).
+TEST(ResultDirCommands, AConfigErrorLeavesAReportAndKeepsTheEarlierResults) {
+  const auto dir = fresh_dir("config_error");
+  ASSERT_EQ(run(args({"geometry", kConfig, "-o", dir.string()})).exit_code, 0);
+  auto r = run(args({"geometry", kConfig, "-o", dir.string()}, {"--set", "grid.nx=3"}));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "--set grid.nx=3: error: [grid] nx: expected a value >= 5, got 3\n  failure report: " +
+                       (dir / "geometry_failure.json").string() + "\n");
+  EXPECT_EQ(names_in(dir), (std::set<std::string>{".hdisim_geometry_files", "geometry.csv", "geometry_failure.json"}));
+  const auto report = hdisim::io::read_json(dir / "geometry_failure.json");
+  EXPECT_EQ(report["cause"].get<std::string>(), "config");
+  EXPECT_EQ(report["message"].get<std::string>(), "--set grid.nx=3: error: [grid] nx: expected a value >= 5, got 3");
+  EXPECT_EQ(report["config"].get<std::string>(), kConfig);
+  // The next good run takes the report away.
+  ASSERT_EQ(run(args({"geometry", kConfig, "-o", dir.string()})).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "geometry_failure.json"));
+
+  // Without -o: the folder the overrides or the file name.
+  const auto set_dir = dir / "by_set", file_dir = dir / "by_file";
+  r = run({"steady", kConfig, "--set", "output.dir=\"" + set_dir.string() + "\"", "--set", "slip.modle=x"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(fs::exists(set_dir / "steady_failure.json")) << r.err;
+  fs::create_directories(dir);
+  const auto cfg = dir / "bad.toml";
+  std::ofstream(cfg) << "[output]\ndir = \"" << file_dir.string() << "\"\n[grid]\nnx = 3\n";
+  r = run({"pressure", cfg.string()});
+  EXPECT_EQ(r.err, cfg.string() + ":4:6: error: [grid] nx: expected a value >= 5, got 3\n  failure report: " +
+                       (file_dir / "pressure_failure.json").string() + "\n");
+  fs::remove_all(dir);
+}
+
+// Without [output] dir each command writes into out/<config name>/<command>: steady
+// and run of one config keep apart, and `hdisim compare` takes the steady folders.
+TEST(ResultDirCommands, EachCommandHasItsOwnDefaultFolder) {
+  const auto dir = fresh_dir("default_folders");
+  fs::create_directories(dir);
+  const auto cfg = dir / "pad.toml";
+  std::ofstream(cfg) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"
+                     << "[grid]\nnx = 41\nny = 41\n[slip]\nmodel = \"first_order\"\n[output]\nplots = false\n";
+  const std::string in_dir = "cd " + cli_test::shell_quote(dir.string()) + " && HDISIM_PLUGIN_PATH=";
+  ASSERT_EQ(run({"steady", "pad.toml"}, in_dir).exit_code, 0);
+  ASSERT_EQ(run({"geometry", "pad.toml"}, in_dir).exit_code, 0);
+  ASSERT_EQ(run({"steady", "pad.toml", "--set", "slip.model=second_order", "-o", "out/second_order"}, in_dir).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "pad" / "steady" / "steady.json"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "pad" / "geometry" / "geometry.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "pad" / "steady" / "geometry.csv"));
+  const auto r = run({"compare", "out/pad/steady", "out/second_order", "-o", "out/compare"}, in_dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "compare" / "results.csv"));
   fs::remove_all(dir);
 }
 

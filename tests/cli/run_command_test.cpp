@@ -1,16 +1,20 @@
 // `hdisim run` end to end: its files, a resume that repeats the uninterrupted run
-// (after a clean stop, after Ctrl-C, after kill -9), and a diverging run that keeps
-// its history and says why.
+// (after a clean stop, after Ctrl-C or SIGTERM at any step, after kill -9, past the
+// end of a finished run, in contact at the flying spacing), a failed resume that keeps
+// the results it was continuing, and a diverging run that keeps its history and says why.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <thread>
 
 #include "cli_test_support.hpp"
 #include "hdisim/dynamics/history.hpp"
+#include "hdisim/io/hdf5_file.hpp"
 #include "hdisim/io/json.hpp"
 
 namespace {
@@ -73,16 +77,25 @@ const Reference& reference() {
   return ref;
 }
 
-void expect_same_history(const hdisim::HistoryTable& h) {
+// How close a resumed run stays to the uninterrupted one. The film and every
+// integrator state are restored exactly; what differs is the Reynolds solver's warm
+// state (kept preconditioners, the film extrapolated along its last change), dropped on
+// resume. A restart point (every 100 steps: where periodic checkpoints are written)
+// drops it in the uninterrupted run too, so a resume from there differs at the level
+// of the solve tolerance only; from any other step (Ctrl-C, SIGTERM, the end of a run)
+// the first steps' iterations differ within the coupling tolerance: on this 41^2 case,
+// whose first air-bearing mode grows, by up to 9.4e-15 m in z and 4.5e-11 rad in
+// pitch (of 2e-4) when stopped at 2, 13.7, 20.3, 34.1, 55.5 or 77.7 us.
+enum class ResumedAt { RestartPoint, AnyStep };
+
+void expect_same_history(const hdisim::HistoryTable& h, ResumedAt at = ResumedAt::RestartPoint) {
   const auto& ref = reference().history;
   ASSERT_EQ(h.rows(), ref.rows());
-  // The film and every integrator state are restored exactly; what differs is the
-  // Reynolds solver's warm linear-solver state, i.e. differences at the level of the
-  // solve tolerance.
-  EXPECT_LT(worst_difference(h, ref, "z_m"), 1e-14);
-  EXPECT_LT(worst_difference(h, ref, "pitch_rad"), 1e-11);
-  EXPECT_LT(worst_difference(h, ref, "x_m"), 1e-13);
-  EXPECT_LT(worst_difference(h, ref, "fh_min_m"), 1e-14);
+  const double k = at == ResumedAt::RestartPoint ? 1.0 : 10.0;
+  EXPECT_LT(worst_difference(h, ref, "z_m"), k * 1e-14);
+  EXPECT_LT(worst_difference(h, ref, "pitch_rad"), k * 1e-11);
+  EXPECT_LT(worst_difference(h, ref, "x_m"), k * 1e-13);
+  EXPECT_LT(worst_difference(h, ref, "fh_min_m"), k * 1e-14);
 }
 
 TEST(RunCommand, WritesItsHistorySpectraAndSummary) {
@@ -123,39 +136,111 @@ TEST(RunCommand, ResumeContinuesAsTheUninterruptedRun) {
   fs::remove_all(dir);
 }
 
-// Starts a run in the background and signals it once its first checkpoint is there.
-int run_and_signal(const fs::path& cfg, const fs::path& out, int sig) {
+// Starts `hdisim run CFG EXTRA... -o OUT` in the background, its stdout into
+// OUT.stdout, and signals it once its history has `rows` rows (and, with SIGKILL, a
+// periodic checkpoint could be there).
+int run_and_signal(const fs::path& cfg, const fs::path& out, int sig, const std::vector<std::string>& extra = {},
+                   std::size_t rows = 0) {
+  const fs::path stdout_file = out.string() + ".stdout";
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string c = cfg.string(), o = out.string();
-    std::freopen("/dev/null", "w", stdout);
+    std::vector<std::string> words{HDISIM_CLI, "run", cfg.string()};
+    words.insert(words.end(), extra.begin(), extra.end());
+    words.insert(words.end(), {"-o", out.string()});
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    std::freopen(stdout_file.c_str(), "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    execl(HDISIM_CLI, HDISIM_CLI, "run", c.c_str(), "-o", o.c_str(), static_cast<char*>(nullptr));
+    execv(HDISIM_CLI, argv.data());
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  auto lines = [&] {
+    std::ifstream in(out / "history.csv");
+    return std::size_t(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  };
   while (!fs::exists(out / "checkpoint.h5") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  while (rows > 0 && lines() < rows + 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (rows == 0) std::this_thread::sleep_for(std::chrono::milliseconds(150));
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
   return status;
 }
 
-TEST(RunCommand, CtrlCStopsCleanlyAndResumes) {
+// The step the checkpoint holds and the time of the interrupted run's summary.
+long checkpoint_step(const fs::path& out) { return long(hdisim::io::Hdf5Reader(out / "checkpoint.h5").integer_attribute("/", "step")); }
+
+// What the interrupted run printed to continue with: the text between the backticks.
+std::string continue_with(const fs::path& out) {
+  const std::string printed = slurp(out.string() + ".stdout");
+  const auto at = printed.find("continue with `");
+  if (at == std::string::npos) return "(no hint in: " + printed + ")";
+  const auto from = at + 15;
+  return printed.substr(from, printed.find('`', from) - from);
+}
+
+// Ctrl-C ends the run after the current step with a checkpoint there. The hint it
+// prints repeats the overrides the run needs (here the grid: the file's is 45 x 45),
+// and typed as printed it continues the run as if it had never stopped. Without them
+// the resume fails on the grid, and keeps the interrupted run's results.
+TEST(RunCommand, CtrlCWritesACheckpointAndItsHintResumes) {
   const fs::path dir = fresh("sigint");
-  const fs::path cfg = write_config(dir, 1e-4);
-  const int status = run_and_signal(cfg, dir / "out", SIGINT);
+  fs::path cfg = write_config(dir, 1e-4);
+  std::string text = slurp(cfg);
+  text.replace(text.find("nx = 41\nny = 41"), 15, "nx = 45\nny = 45");
+  std::ofstream(cfg) << text;
+  const fs::path out = dir / "out";
+  const int status = run_and_signal(cfg, out, SIGINT, {"--set", "grid.nx=41", "--set", "grid.ny=41"}, 300);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  const auto s = hdisim::io::read_json(dir / "out" / "summary.json");
+  const auto s = hdisim::io::read_json(out / "summary.json");
   EXPECT_TRUE(s["interrupted"].get<bool>());
   EXPECT_FALSE(s["completed"].get<bool>());
-  EXPECT_LT(s["steps"].get<long>(), 1000);
+  const long steps = s["steps"].get<long>();
+  EXPECT_GE(steps, 300);
+  EXPECT_LT(steps, 1000);
+  EXPECT_EQ(checkpoint_step(out), steps);  // at the step it stopped, not a restart point before it
+  EXPECT_EQ(hdisim::read_history(out / "history.csv").rows(), std::size_t(steps + 1));
+  const std::string hint = "hdisim run " + cfg.string() + " --set grid.nx=41 --set grid.ny=41 -o " + out.string() + " --resume";
+  EXPECT_EQ(continue_with(out), hint);
+  EXPECT_EQ(s["resume"].get<std::string>(), hint);
+
+  const std::string summary = slurp(out / "summary.json");
+  const auto failed = run({"run", cfg.string(), "-o", out.string(), "--resume"});
+  EXPECT_EQ(failed.exit_code, 1);
+  EXPECT_NE(failed.err.find("the checkpoint is for a 41 x 41 grid, the config builds 45 x 45"), std::string::npos)
+      << failed.err;
+  EXPECT_EQ(slurp(out / "summary.json"), summary);
+  EXPECT_TRUE(fs::exists(out / "spectra.csv"));
+  EXPECT_TRUE(fs::exists(out / "run_failure.json"));
+
+  const int rc = std::system(("HDISIM_PLUGIN_PATH= " + cli_test::shell_quote(HDISIM_CLI) + hint.substr(6) +
+                              " >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  ASSERT_EQ(WEXITSTATUS(rc), 0);
+  expect_same_history(hdisim::read_history(out / "history.csv"), ResumedAt::AnyStep);
+  const auto resumed = hdisim::io::read_json(out / "summary.json");
+  EXPECT_NEAR(resumed["resumed_at_s"].get<double>(), double(steps) * 1e-7, 1e-12);
+  EXPECT_FALSE(fs::exists(out / "run_failure.json"));
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, SigtermWritesACheckpointAtTheCurrentStep) {
+  const fs::path dir = fresh("sigterm");
+  const fs::path cfg = write_config(dir, 1e-4);
+  const int status = run_and_signal(cfg, dir / "out", SIGTERM, {}, 200);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const long steps = hdisim::io::read_json(dir / "out" / "summary.json")["steps"].get<long>();
+  EXPECT_GE(steps, 200);
+  EXPECT_EQ(checkpoint_step(dir / "out"), steps);
   const auto r = run({"run", cfg.string(), "-o", (dir / "out").string(), "--resume"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_same_history(hdisim::read_history(dir / "out" / "history.csv"));
+  expect_same_history(hdisim::read_history(dir / "out" / "history.csv"), ResumedAt::AnyStep);
   fs::remove_all(dir);
 }
 
@@ -215,6 +300,47 @@ TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
   const auto& fh = s["signals"]["fh_min_m"];
   EXPECT_NEAR(fh["mean"].get<double>(), 0.72e-9, 0.1e-9);
   EXPECT_GT(s["signals"]["contact_N"]["mean"].get<double>(), 0.0);
+  fs::remove_all(dir);
+}
+
+// The seed configuration flying at its steady spacing in contact (0.72 nm at 129^2):
+// a finished run at a step that is no restart point, continued with a later t_end_s,
+// repeats the uninterrupted run. (Resuming solved a film at rest from ambient pressure
+// first, which does not converge in contact: residual 29 at 129^2.)
+TEST(RunCommand, ResumesPastTheEndOfAFinishedRunInContact) {
+  const fs::path dir = fresh("contactresume");
+  const std::vector<std::string> args{"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "--set",
+                                      "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.start_fh_offset_m=0",
+                                      "--set", "output.plots=false", "--set", "dynamics.progress=false"};
+  auto with = [&](const std::string& t_end, const fs::path& out, bool resume) {
+    auto a = args;
+    a.insert(a.end(), {"--set", "dynamics.t_end_s=" + t_end, "-o", out.string()});
+    if (resume) a.push_back("--resume");
+    return run(a);
+  };
+  auto r = with("3e-5", dir / "whole", false);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = with("1.55e-5", dir / "split", false);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(checkpoint_step(dir / "split"), 155);
+  r = with("3e-5", dir / "split", true);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto whole = hdisim::read_history(dir / "whole" / "history.csv");
+  const auto split = hdisim::read_history(dir / "split" / "history.csv");
+  ASSERT_EQ(split.rows(), 301u);
+  ASSERT_EQ(whole.rows(), 301u);
+  // In contact throughout, at the flying spacing.
+  const auto& contact = whole.column("contact_N");
+  EXPECT_GT(*std::min_element(contact.begin(), contact.end()), 0.0);
+  EXPECT_NEAR(hdisim::io::read_json(dir / "whole" / "summary.json")["signals"]["fh_min_m"]["mean"].get<double>(),
+              0.72e-9, 0.1e-9);
+  // The bounds of a resume from a restart point (expect_same_history); measured
+  // 2.8e-16 m in z, 7.1e-13 rad in pitch, 1.1e-17 m in fh_min, 1.6e-11 N of contact.
+  EXPECT_LT(worst_difference(split, whole, "z_m"), 1e-14);
+  EXPECT_LT(worst_difference(split, whole, "pitch_rad"), 1e-11);
+  EXPECT_LT(worst_difference(split, whole, "x_m"), 1e-13);
+  EXPECT_LT(worst_difference(split, whole, "fh_min_m"), 1e-14);
+  EXPECT_LT(worst_difference(split, whole, "contact_N"), 1e-8);  // of 1.0 mN
   fs::remove_all(dir);
 }
 

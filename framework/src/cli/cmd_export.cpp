@@ -5,6 +5,7 @@
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/cml_exchange.hpp"
 #include "hdisim/cli/command.hpp"
+#include "hdisim/cli/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/core/slider.hpp"
@@ -22,10 +23,11 @@ CommandSpec spec() {
                 "does not have, such as fk_wu_bogy; other contact or adhesion models; a disk profile; plugin "
                 "parameters off their defaults without a CML counterpart) is refused with the config line and key; "
                 "what CML will do differently (grid rounding, the air shear's mean free path) is reported on "
-                "stderr. Without -o, DIR is the config's [output] dir. Existing files need --force."};
+                "stderr. Without -o, DIR is the config's [output] dir, or out/<config name>/export. Existing files "
+                "need --force."};
   s.positionals = {{"FORMAT", "output format: cml", true}, {"CONFIG", "run configuration (TOML)", true}};
   add_set_option(s, "SECTION.KEY=VALUE", "override a config value; VALUE in TOML syntax, bare words are strings");
-  s.options.push_back({"output", 'o', "DIR", "folder for Rail.dat and Run.dat (default: [output] dir)"});
+  s.options.push_back({"output", 'o', "DIR", "folder for Rail.dat and Run.dat (default: [output] dir, or out/<config name>/export)"});
   s.options.push_back({"force", 0, "", "overwrite DIR/Rail.dat and DIR/Run.dat if they exist"});
   add_plugin_path_option(s);
   return s;
@@ -37,7 +39,8 @@ int run(const ParsedArgs& args, std::ostream& out) {
   PluginRegistry registry = make_registry(args);
   std::vector<std::string> overrides = args.values("set");
   const RunConfig config = load_config(args.positional(1), overrides, registry);
-  const std::filesystem::path dir = args.value("output").value_or(config.section("output").string("dir"));
+  const std::filesystem::path dir = args.value("output") ? std::filesystem::path(*args.value("output"))
+                                                          : output_dir(config, "export");
   const CmlExport e = cml_from_config(config, registry);
   std::vector<std::filesystem::path> inputs = {config.path};
   const std::string abs = config.section("slider").string("abs");

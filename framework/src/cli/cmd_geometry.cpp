@@ -76,7 +76,7 @@ int draw(const RunConfig& config, const ResultDir& results, std::ostream& out) {
 
 int run(const ParsedArgs& args, std::ostream& out) {
   auto registry = make_registry(args);
-  const RunConfig config = load_run_config(args, registry);
+  const RunConfig config = load_command_config(args, registry, "geometry");
   ResultDir results(config, "geometry");
   return results.run([&] { return draw(config, results, out); });
 }

@@ -68,7 +68,7 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, con
 
 int run(const ParsedArgs& args, std::ostream& out) {
   auto registry = make_registry(args);
-  const RunConfig config = load_run_config(args, registry);
+  const RunConfig config = load_command_config(args, registry, "pressure");
   ResultDir results(config, "pressure");
   return results.run([&] { return solve_and_write(config, registry, results, out); });
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <signal.h>
 #include <cstdio>
 #include <iostream>
 
@@ -26,15 +27,42 @@ namespace {
 std::atomic<bool> g_interrupt{false};
 extern "C" void on_interrupt(int) { g_interrupt.store(true); }
 
+// Ctrl-C (SIGINT) and SIGTERM (a batch system's stop) end the run after the current
+// step, with a checkpoint there. The handler is one-shot (SA_RESETHAND): a second
+// signal stops at once, which the atomic checkpoint writes also survive.
+class InterruptHandlers {
+ public:
+  InterruptHandlers() {
+    g_interrupt.store(false);
+    struct sigaction a {};
+    a.sa_handler = on_interrupt;
+    sigemptyset(&a.sa_mask);
+    a.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &a, &previous_int_);
+    sigaction(SIGTERM, &a, &previous_term_);
+  }
+  ~InterruptHandlers() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+
+ private:
+  struct sigaction previous_int_ {}, previous_term_ {};
+};
+
 CommandSpec spec() {
   CommandSpec s{"run", "Simulate the slider's six-DOF motion over time (air bearing, contact, suspension).",
                 "Starts from the steady flying attitude (or [attitude]) plus the [dynamics] offsets and "
                 "integrates the equations of motion to [dynamics] t_end_s. Writes OUTPUT/history.csv (a row "
                 "per output step) and OUTPUT/checkpoint.h5 as it goes, then OUTPUT/spectra.csv, "
-                "OUTPUT/summary.json and PNG figures. Ctrl-C stops cleanly (resume with --resume); a run "
-                "killed in any other way resumes from its last checkpoint."};
+                "OUTPUT/summary.json and PNG figures. Ctrl-C or SIGTERM stops after the current step and writes "
+                "a checkpoint there (continue with --resume, as the message says); a run killed in any other way "
+                "resumes from its last checkpoint. --resume with a later [dynamics] t_end_s continues a finished "
+                "run. A failed resume keeps the results of the run it continued."};
   add_run_options(s);
-  s.options.push_back({"resume", 0, "", "continue from OUTPUT/checkpoint.h5 (same config)"});
+  s.options.push_back({"resume", 0, "", "continue from OUTPUT/checkpoint.h5 (same config and overrides)"});
   return s;
 }
 
@@ -127,8 +155,9 @@ io::Json stats_of(const std::vector<double>& x, double dt) {
       .set("peaks", io::Json::array(std::move(peaks)));
 }
 
+// `resume_command`: the command line that continues this run.
 int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir& results, bool resume,
-             std::ostream& out) {
+             const std::string& resume_command, std::ostream& out) {
   SliderCase c = make_case(config, registry);
   DynamicRunSetup setup;
   setup.dynamics = DynamicsOptions::from(config.section("dynamics"));
@@ -142,17 +171,14 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   Progress progress(setup.dynamics.t_end_s, setup.dynamics.progress);
   setup.on_step = [&](const StepperState& s, const ForceRecord& r) { progress.update(s, r); };
 
-  g_interrupt.store(false);
-  auto previous = std::signal(SIGINT, on_interrupt);
   DynamicRunResult r;
   try {
+    const InterruptHandlers handlers;
     r = run_dynamics(c, setup);
   } catch (...) {
-    std::signal(SIGINT, previous);
     progress.finish();
     throw;
   }
-  std::signal(SIGINT, previous);
   progress.finish();
   if (!r.failure.empty())
     throw RunFailure("diverged", "run: " + r.failure + "; the history so far is in " +
@@ -190,7 +216,7 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   const long steps_here = s.step - (r.resumed_at_s >= 0 ? std::lround(r.resumed_at_s / o.dt_s) : 0);
   io::Json j;
   j.set("completed", r.completed).set("interrupted", r.interrupted);
-  if (r.interrupted) j.set("resume", "hdisim run " + config.path.string() + " --resume -o " + results.dir().string());
+  if (r.interrupted) j.set("resume", resume_command);
   j.set("t_s", s.t_s).set("settings", settings)
       .set("initial_attitude", io::Json().set("fh_m", r.initial_attitude.fh_m).set("pitch_rad", r.initial_attitude.pitch_rad)
                                    .set("roll_rad", r.initial_attitude.roll_rad));
@@ -236,8 +262,7 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   out << "  wrote " << results.final_path("history.csv").string() << ", spectra.csv, summary.json"
       << (c.output.plots ? ", dynamics.png, dynamics_in_plane.png" : "") << "\n";
   if (r.interrupted) {
-    out << "  interrupted: continue with `hdisim run " << config.path.string() << " --resume -o "
-        << results.dir().string() << "`\n";
+    out << "  interrupted at t = " << s.t_s << " s (checkpoint written): continue with `" << resume_command << "`\n";
     return 130;
   }
   return kExitOk;
@@ -245,10 +270,12 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
 
 int run(const ParsedArgs& args, std::ostream& out) {
   auto registry = make_registry(args);
-  const RunConfig config = load_run_config(args, registry);
+  const RunConfig config = load_command_config(args, registry, "run");
   ResultDir results(config, "run");
   const bool resume = args.flag("resume");
-  return results.run([&] { return run_body(config, registry, results, resume, out); });
+  if (resume) results.keep_earlier_results();
+  const std::string resume_command = repeat_command("run", args, results.dir(), "--resume");
+  return results.run([&] { return run_body(config, registry, results, resume, resume_command, out); });
 }
 
 }  // namespace

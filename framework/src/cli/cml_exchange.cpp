@@ -119,7 +119,7 @@ std::vector<std::string> import_cml_files(const fs::path& run_file, const fs::pa
   const fs::path railp = canonical_or_self(rail_file);
   const fs::path rel = railp.lexically_relative(dir);
   const std::string abs_in_config = (rel.empty() ? railp : rel).generic_string();
-  CmlImport imp = cml_to_config(run, rail, abs_in_config, "out/" + config_file.stem().string());
+  CmlImport imp = cml_to_config(run, rail, abs_in_config);
   std::vector<std::string> warnings = imp.warnings;
   check_import(imp, config_file.string(), dir, registry, warnings);
   write_text(config_file, imp.toml);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <new>
+#include <toml++/toml.h>
 #include <vector>
 
 #include "hdisim/cli/command.hpp"
@@ -77,8 +78,47 @@ Cause classify(const std::exception* e) {
 
 }  // namespace
 
+fs::path output_dir(const RunConfig& config, const std::string& command) {
+  const std::string given = OutputSpec::from(config.section("output")).dir;
+  if (!given.empty()) return given;
+  std::string name = config.path.empty() ? fs::path(config.source).stem().string() : config.path.stem().string();
+  if (name.empty()) name = "hdisim";
+  const fs::path base = fs::path("out") / name;
+  return command.empty() ? base : base / command;
+}
+
+fs::path output_dir_of_unloaded(const fs::path& config_file, const std::vector<std::string>& overrides,
+                                const std::optional<std::string>& dash_o, const std::string& command) {
+  if (dash_o) return *dash_o;
+  // As the loader would read them: the last override wins, a TOML string or a bare word.
+  std::optional<std::string> given;
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos) continue;
+    std::string key = o.substr(0, eq), value = o.substr(eq + 1);
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    if (key != "output.dir") continue;
+    try {
+      const toml::table t = toml::parse("v = " + value);
+      if (auto s = t["v"].value<std::string>()) given = *s;
+    } catch (const toml::parse_error&) {
+      given = value;
+    }
+  }
+  if (!given) try {
+      const toml::table t = toml::parse_file(config_file.string());
+      if (auto s = t["output"]["dir"].value<std::string>()) given = *s;
+    } catch (const std::exception&) {  // unreadable or malformed: the default folder
+    }
+  if (given && !given->empty()) return *given;
+  std::string name = config_file.stem().string();
+  if (name.empty()) name = "hdisim";
+  return fs::path("out") / name / command;
+}
+
 ResultDir::ResultDir(const RunConfig& config, std::string command)
-    : ResultDir(OutputSpec::from(config.section("output")).dir, std::move(command), config.origin("output.dir")) {
+    : ResultDir(output_dir(config, command), command, config.origin("output.dir")) {
   config_ = config.path.string();
 }
 
@@ -114,7 +154,7 @@ void refuse_non_folder(const fs::path& dir, const ValueOrigin& origin) {
 }  // namespace
 
 void ResultDir::check_folder(const RunConfig& config) {
-  refuse_non_folder(OutputSpec::from(config.section("output")).dir, config.origin("output.dir"));
+  refuse_non_folder(output_dir(config, ""), config.origin("output.dir"));
 }
 
 ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origin)
@@ -164,12 +204,16 @@ std::set<std::string> ResultDir::previous_files() const {
 }
 
 // Moves `names` from staging into the folder, removes whatever the previous run of
-// the command left that is not rewritten now, and lists the new set.
-void ResultDir::publish(const std::set<std::string>& names, const std::set<std::string>& also_listed) {
+// the command left that is not rewritten now (unless `keep_previous`: then they stay
+// listed), and lists the new set.
+void ResultDir::publish(const std::set<std::string>& names, const std::set<std::string>& also_listed,
+                        bool keep_previous) {
   std::set<std::string> listed = names;
   listed.insert(also_listed.begin(), also_listed.end());
   for (const auto& name : previous_files())
-    if (!listed.count(name)) {
+    if (keep_previous) {
+      if (fs::exists(dir_ / name)) listed.insert(name);
+    } else if (!listed.count(name)) {
       std::error_code ec;
       fs::remove_all(dir_ / name, ec);
     }
@@ -186,6 +230,36 @@ void ResultDir::commit() {
   fs::remove_all(staging_, ec);
 }
 
+namespace {
+
+void write_report(const fs::path& file, const std::string& command, const std::string& config, const Cause& c,
+                  const std::string& message, std::vector<io::Json> files) {
+  io::Json j;
+  j.set("command", command).set("failed", true).set("cause", c.cause).set("message", message);
+  if (!config.empty()) j.set("config", config);
+  j.set("diagnostics", c.diagnostics).set("files", io::Json::array(std::move(files)));
+  try {
+    j.write(file);
+  } catch (const std::exception&) {  // diagnostics a plugin filled with a NaN
+    j.set("diagnostics", io::Json()).write(file);
+  }
+}
+
+}  // namespace
+
+std::string ResultDir::report_config_failure(const fs::path& dir, const std::string& command,
+                                             const std::string& config_file, const std::exception& e) {
+  try {
+    if (fs::exists(dir) && !fs::is_directory(dir)) return "";  // the error itself says so
+    fs::create_directories(dir);
+    const fs::path report = dir / (command + "_failure.json");
+    write_report(report, command, config_file, classify(&e), e.what(), {});
+    return "\n  failure report: " + report.string();
+  } catch (const std::exception& w) {
+    return "\n  (no failure report: " + std::string(w.what()) + ")";
+  }
+}
+
 std::string ResultDir::fail(const std::exception* e) {
   try {
     const std::set<std::string> staged = list_folder(staging_);
@@ -193,30 +267,22 @@ std::string ResultDir::fail(const std::exception* e) {
     for (const auto& name : staged)
       if (diagnostics_.count(name)) kept.insert(name);
     // A failure during commit may have published some results already.
-    for (const auto& name : staged) {
-      std::error_code ec;
-      if (!kept.count(name)) fs::remove_all(dir_ / name, ec);
-    }
+    if (!keep_earlier_)
+      for (const auto& name : staged) {
+        std::error_code ec;
+        if (!kept.count(name)) fs::remove_all(dir_ / name, ec);
+      }
     const std::string report = failure_report().filename().string();
     std::set<std::string> also = live_;
     also.insert(report);
-    publish(kept, also);
+    publish(kept, also, keep_earlier_);
 
-    Cause c = classify(e);
     std::vector<io::Json> files;
     for (const auto& name : kept) files.emplace_back(name);
     for (const auto& name : live_)
       if (fs::exists(dir_ / name)) files.emplace_back(name);
-    io::Json j;
-    j.set("command", command_).set("failed", true).set("cause", c.cause)
-        .set("message", e ? std::string(e->what()) : std::string("unknown error"));
-    if (!config_.empty()) j.set("config", config_);
-    j.set("diagnostics", c.diagnostics).set("files", io::Json::array(std::move(files)));
-    try {
-      j.write(failure_report());
-    } catch (const std::exception&) {  // diagnostics a plugin filled with a NaN
-      j.set("diagnostics", io::Json()).write(failure_report());
-    }
+    write_report(failure_report(), command_, config_, classify(e), e ? std::string(e->what()) : "unknown error",
+                 std::move(files));
     std::error_code ec;
     fs::remove_all(staging_, ec);
     return "\n  failure report: " + failure_report().string();

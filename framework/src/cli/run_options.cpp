@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "hdisim/cli/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
 
 namespace hdisim::cli {
@@ -50,6 +51,41 @@ RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry) {
   if (dir) config.origins["output.dir"] = {"-o " + *dir, 0, 0};
   for (const auto& w : config.warnings) std::cerr << w << "\n";
   return config;
+}
+
+RunConfig load_command_config(const ParsedArgs& args, PluginRegistry& registry, const std::string& command) {
+  try {
+    return load_run_config(args, registry);
+  } catch (const ConfigError& e) {
+    // A config path that is no file names no folder of its own (unless -o does).
+    std::error_code ec;
+    if (!args.value("output") && !std::filesystem::is_regular_file(args.positional(0), ec)) throw;
+    const auto dir = output_dir_of_unloaded(args.positional(0), args.values("set"), args.value("output"), command);
+    throw ConfigError(e.what() + ResultDir::report_config_failure(dir, command, args.positional(0), e), e.file(),
+                      e.line(), e.column(), e.key());
+  }
+}
+
+namespace {
+// A word as a POSIX shell reads it back: as is when it holds only safe characters.
+std::string shell_word(const std::string& s) {
+  const bool safe = !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                      "0123456789_./=+,:@%-") == std::string::npos;
+  if (safe) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+std::string repeat_command(const std::string& command, const ParsedArgs& args, const std::filesystem::path& dir,
+                           const std::string& extra) {
+  std::string line = "hdisim " + command + " " + shell_word(args.positional(0));
+  for (const auto& s : args.values("set")) line += " --set " + shell_word(s);
+  for (const auto& p : args.values("plugin-path")) line += " --plugin-path " + shell_word(p);
+  line += " -o " + shell_word(dir.string());
+  if (!extra.empty()) line += " " + extra;
+  return line;
 }
 
 }  // namespace hdisim::cli

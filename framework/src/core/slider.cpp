@@ -81,7 +81,9 @@ SliderBody SliderSpec::body() const {
 
 ParamList OutputSpec::params() {
   ParamList p;
-  p.string("dir", "out", "Output folder (relative to the working directory).");
+  p.string("dir", "", "Output folder (relative to the working directory). Empty: out/<config file name>/<command>, "
+                     "a folder per command (out/femto_mtp/steady, out/femto_mtp/run), so that one config's results "
+                     "stay apart; -o DIR sets it.");
   p.boolean("plots", true, "Write PNG plots next to the data files.");
   return p;
 }

@@ -37,7 +37,8 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     out.steady_attitude = restored.steady_attitude;
     out.resumed_at_s = state.t_s;
     forces = std::make_unique<SliderForces>(c, o, out.reference);
-    forces->settle(state.t_s, state.q);  // sizes the buffers; the film is replaced below
+    // The checkpoint's film as it is: solving for a film at rest first, from ambient
+    // pressure, does not converge with the slider in contact (and would be replaced).
     forces->restore_film(restored.pressure_Pa, restored.ph_Pa_m);
     if (c.contact) c.contact.object->restore(restored.contact_state);
     history = std::make_unique<HistoryWriter>(history_file, restored.rows);
@@ -146,12 +147,12 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
       restart_point();
     }
   }
-  // The last state is a checkpoint when it is a restart point or the run is complete
-  // (continuing a finished run with a later t_end_s is then within the solve
-  // tolerance); an interrupted or failed run keeps its last restart-point checkpoint,
-  // and its history beyond it is written again on resume.
+  // The last state is a checkpoint when the run is complete or interrupted (Ctrl-C,
+  // SIGTERM): a resume from it continues within the solve tolerance of the
+  // uninterrupted run (bit for bit from a restart point). A failed run keeps its last
+  // restart-point checkpoint, and its history beyond it is written again on resume.
   const long last = stepper.state().step;
-  if (last % kRestartStride == 0 || (out.failure.empty() && !out.interrupted)) save();
+  if (last % kRestartStride == 0 || out.failure.empty()) save();
   out.final = stepper.state();
   out.completed = out.failure.empty() && !out.interrupted && out.final.step >= n_steps;
   out.rows = history->rows();

@@ -730,8 +730,10 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
   for (const auto& n : run.unknown_parameters)
     warn.push_back(at(n) + "unknown additional parameter '" + n + "' (CML Air ignores it too)");
 
-  w.section("output");
-  w.key("dir", toml_quoted(output_dir), run.source, 0, "");
+  if (!output_dir.empty()) {
+    w.section("output");
+    w.key("dir", toml_quoted(output_dir), run.source, 0, "");
+  }
   out.toml = out.toml_without({});
   return out;
 }

@@ -20,13 +20,17 @@
 //
 // The files of each command's last run are listed in OUTPUT/.hdisim_<command>_files
 // (one name per line): only those are ever removed, never a file hdisim did not write.
+// Two failures keep the earlier results: a config that does not load (nothing ran;
+// report_config_failure) and a failed `run --resume` (keep_earlier_results()).
 #pragma once
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/io/json.hpp"
@@ -47,6 +51,16 @@ class RunFailure : public std::runtime_error {
   std::string cause_;
   io::Json diagnostics_;
 };
+
+// The folder `command` writes into: [output] dir (or -o) when given, else
+// out/<config file name>/<command>, so that the commands of one config keep apart
+// (`hdisim compare` takes one command's folders). An empty command: out/<config name>.
+std::filesystem::path output_dir(const RunConfig& config, const std::string& command);
+// The same when the config did not load: -o, else the last --set output.dir, else the
+// file's [output] dir if it parses as TOML, else the default above.
+std::filesystem::path output_dir_of_unloaded(const std::filesystem::path& config_file,
+                                             const std::vector<std::string>& overrides,
+                                             const std::optional<std::string>& dash_o, const std::string& command);
 
 class ResultDir {
  public:
@@ -71,6 +85,13 @@ class ResultDir {
 
   // The folder to write into while the body runs.
   const std::filesystem::path& staging() const { return staging_; }
+  // A failure leaves the results of the command's earlier run in place (a resume
+  // that fails must not cost the run it was continuing).
+  void keep_earlier_results() { keep_earlier_ = true; }
+  // For a config that did not load: writes DIR/<command>_failure.json (cause
+  // "config") and removes nothing. Returns the note for the message, as run() adds.
+  static std::string report_config_failure(const std::filesystem::path& dir, const std::string& command,
+                                           const std::string& config_file, const std::exception& e);
   // Marks staged file `name` as a diagnostic: kept on failure as well.
   void keep_on_failure(const std::string& name) { diagnostics_.insert(name); }
   // A file the command writes in place while it runs (a run's history and
@@ -89,11 +110,13 @@ class ResultDir {
   void commit();
   std::string fail(const std::exception* e);  // returns the note to append to the message
   std::set<std::string> previous_files() const;
-  void publish(const std::set<std::string>& names, const std::set<std::string>& also_listed);
+  void publish(const std::set<std::string>& names, const std::set<std::string>& also_listed,
+               bool keep_previous = false);
 
   std::filesystem::path dir_, staging_;
   std::string command_, config_;
   std::set<std::string> diagnostics_, live_;
+  bool keep_earlier_ = false;
 };
 
 }  // namespace hdisim::cli

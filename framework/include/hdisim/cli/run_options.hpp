@@ -8,6 +8,9 @@
 //     RunConfig config = load_run_config(a, registry);  ...
 #pragma once
 
+#include <filesystem>
+#include <string>
+
 #include "hdisim/cli/command.hpp"
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/plugin/registry.hpp"
@@ -23,6 +26,17 @@ void add_run_options(CommandSpec& spec);
 PluginRegistry make_registry(const ParsedArgs& args);
 
 // Loads and validates CONFIG with the --set overrides; -o becomes output.dir.
+// Warnings (the tables of models not in use) go to stderr.
 RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry);
+// The same for a command that writes results: a config that does not load leaves
+// <command>_failure.json in the folder the command would have written to, as any
+// other failure does (cli/result_dir.hpp), and the error names the report; a config
+// path that is no file leaves none unless -o names the folder.
+RunConfig load_command_config(const ParsedArgs& args, PluginRegistry& registry, const std::string& command);
+
+// The command line that repeats this one: `hdisim COMMAND CONFIG`, every --set and
+// --plugin-path as given, `-o DIR`, and `extra`, each word shell-quoted when it needs it.
+std::string repeat_command(const std::string& command, const ParsedArgs& args, const std::filesystem::path& dir,
+                           const std::string& extra = "");
 
 }  // namespace hdisim::cli

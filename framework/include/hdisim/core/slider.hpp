@@ -36,7 +36,7 @@ struct SliderSpec {
 };
 
 struct OutputSpec {
-  std::string dir = "out";
+  std::string dir;  // empty: the command's default folder (cli/result_dir.hpp, output_dir)
   bool plots = true;
 
   static ParamList params();  // the [output] section

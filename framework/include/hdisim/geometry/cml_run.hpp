@@ -125,9 +125,9 @@ struct CmlImport {
 
 // The hdisim config equivalent to `run` with the geometry `rail`; `abs_in_config` is
 // how the config names the rail file (relative to the config's folder if possible),
-// `output_dir` its [output] dir. Throws GeometryError for what CML runs but hdisim
+// `output_dir` its [output] dir (empty: none, each command's default folder). Throws GeometryError for what CML runs but hdisim
 // cannot reproduce at all (standard air at another temperature).
 CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::string& abs_in_config,
-                        const std::string& output_dir = "out");
+                        const std::string& output_dir = "");
 
 }  // namespace hdisim
