@@ -247,6 +247,15 @@ TEST(StudyCompare, AMissingMetricNamesTheRunAndThePath) {
   EXPECT_EQ(mixed.exit_code, 1);
   EXPECT_NE(mixed.out.find("is a `steady` result and " + (dir / "a").string() + " a `run` one"), std::string::npos)
       << mixed.out;
+  // steady and run written into one folder (with one -o): which result is meant is not guessed.
+  std::ofstream(steady / "summary.json") << "{\"t_s\": 1e-4}\n";
+  const auto both = hdisim({"compare", steady.string(), "-o", (dir / "b").string()}, dir / "b.log", 60);
+  EXPECT_EQ(both.exit_code, 1);
+  EXPECT_NE(both.out.find(steady.string() + " holds the results of several commands (steady.json, summary.json): "
+                                            "give one command's folders (without -o each command writes into its "
+                                            "own, out/<config name>/<command>)"),
+            std::string::npos)
+      << both.out;
   const auto empty = hdisim({"compare", dir.string(), "-o", (dir / "e").string()}, dir / "e.log", 60);
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.out.find(dir.string() + " holds no result file (steady.json, pressure.json or summary.json)"),

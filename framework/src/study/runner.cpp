@@ -17,6 +17,7 @@
 
 #include "hdisim/io/json.hpp"
 #include "hdisim/io/plot.hpp"
+#include "hdisim/plugin/suggest.hpp"
 #include "process.hpp"
 
 namespace hdisim::study {
@@ -328,9 +329,17 @@ Outcome run_study(const Study& study, const RunOptions& options, std::ostream& o
 
 std::string run_kind(const fs::path& run_dir) {
   if (!fs::is_directory(run_dir)) throw std::runtime_error(run_dir.string() + ": no such folder");
+  std::vector<std::string> found, files;
   for (const auto& command : study_commands())
-    if (fs::exists(run_dir / result_file(command))) return command;
-  std::vector<std::string> files;
+    if (fs::exists(run_dir / result_file(command))) {
+      found.push_back(command);
+      files.push_back(result_file(command));
+    }
+  if (found.size() > 1)
+    throw std::runtime_error(run_dir.string() + " holds the results of several commands (" + join(files) +
+                             "): give one command's folders (without -o each command writes into its own, "
+                             "out/<config name>/<command>)");
+  if (found.size() == 1) return found.front();
   for (const auto& command : study_commands()) files.push_back(result_file(command));
   throw std::runtime_error(run_dir.string() + " holds no result file (" + files[0] + ", " + files[1] + " or " +
                            files[2] + ")");
