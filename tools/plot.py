@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """PNG plots of hdisim's CSV outputs (matplotlib, headless).
 
-  plot.py field FILE.csv --column p_Pa --out map.png [--title T] [--label L] [--scale S] [--log]
+  plot.py field FILE.csv --column p_Pa --out map.png [--title T] [--label L] [--scale S] [--log] [--zoom-nonzero]
   plot.py lines FILE.csv --x t_s --y fh_min_m [--y ...] --out hist.png [--logx]
   plot.py dynamics history.csv spectra.csv --out dynamics.png [--title T] [--fmax-kHz F]
   plot.py inplane history.csv spectra.csv --out inplane.png [--title T] [--fmax-kHz F]
@@ -13,15 +13,19 @@ Field files are long-format CSV (x_m, y_m, columns...) on a tensor grid, written
 hdisim's io::write_field_csv; the grid may be non-uniform, so maps use pcolormesh
 on the node coordinates rather than imshow. A log colour scale with values <= 0
 (spacing below zero in contact) becomes a symmetric-log scale; a uniform field
-(contact pressure off contact) is drawn as such.
+(contact pressure off contact) is drawn as such. --zoom-nonzero adds a panel zoomed on
+where the field is non-zero (a contact patch a few um long at the trailing edge).
 
 Dynamic runs write history.csv (t_s and one column per signal, SI units in the
 names) and spectra.csv (f_Hz and one PSD column <signal>2_per_Hz per signal). The
 `dynamics` figure follows the seed paper's Fig. 3: time histories on the left and
 power spectra in dB against kHz on the right, of minimum spacing, pitch, roll,
 down-track, off-track and contact force; `inplane` does the same for x, y, yaw,
-friction and shear. Values are shown in readable units (nm, urad, mN, ms, kHz);
-spectra in dB re 1 (display unit)^2/Hz.
+friction and shear, on a logarithmic frequency axis (the in-plane suspension mode near
+8 kHz and the air-bearing modes near 1 MHz both show). Values are shown in readable
+units (nm, urad, mN, ms, kHz), in `lines` too (a steady history's fh_m, pitch_rad);
+spectra in dB re 1 (display unit)^2/Hz. Each figure function returns the Figure;
+main() saves it (tests/io/plot_units_test.py reads the axes).
 """
 import argparse
 import os
@@ -29,6 +33,7 @@ import sys
 
 import matplotlib
 import matplotlib.colors
+import matplotlib.patches
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -43,7 +48,13 @@ NAMES = {
     "off_track_m": "off-track", "air_load_N": "air load", "contact_N": "contact force",
     "adhesion_N": "adhesion force", "friction_x_N": "friction x", "friction_y_N": "friction y",
     "shear_x_N": "air shear x", "shear_y_N": "air shear y",
+    "fh_m": "spacing at trailing-edge centre", "iteration_1": "iteration",
+    "force_error_1": "force error", "pitch_moment_error_1": "pitch moment error",
+    "roll_moment_error_1": "roll moment error", "reynolds_iterations_1": "Newton iterations",
+    "step_fraction_1": "step fraction", "t_s": "time",
 }
+# Scaled residuals: drawn as |value| on a log axis.
+LOG_MAGNITUDE = ("_error_1",)
 DYNAMICS = [["fh_min_m"], ["pitch_rad"], ["roll_rad"], ["down_track_m"], ["off_track_m"], ["contact_N"]]
 INPLANE = [["x_m"], ["y_m"], ["yaw_rad"], ["friction_x_N", "friction_y_N"], ["shear_x_N", "shear_y_N"]]
 
@@ -107,8 +118,10 @@ def frequency_limit(spectra, fmax_khz):
     return min(FMAX_DEFAULT_KHZ, float(spectra["f_Hz"].max()) * 1e-3)
 
 
-def history_and_spectrum(axes_row, rows, history, spectra, hist_path, spec_path, fmax_khz, runs_label=None):
-    """One row of the Fig. 3 layout: signal(s) against time (left) and their spectra (right)."""
+def history_and_spectrum(axes_row, rows, history, spectra, hist_path, spec_path, fmax_khz, runs_label=None,
+                         log_frequency=False):
+    """One row of the Fig. 3 layout: signal(s) against time (left) and their spectra
+    (right; on a log frequency axis from the first bin with `log_frequency`)."""
     left, right = axes_row
     t_ms = history["t_s"] * 1e3
     for name in rows:
@@ -136,7 +149,12 @@ def history_and_spectrum(axes_row, rows, history, spectra, hist_path, spec_path,
         right.set_ylabel(f"dB re 1 {unit}²/Hz" if unit else "dB re 1/Hz", fontsize=8)
         right.grid(True, alpha=0.3)
         fmax = frequency_limit(spectra, fmax_khz)
-        right.set_xlim(0, fmax)
+        positive = spectra["f_Hz"][spectra["f_Hz"] > 0] * 1e-3
+        if log_frequency and positive.size:
+            right.set_xscale("log")
+            right.set_xlim(positive.min(), fmax)
+        else:
+            right.set_xlim(0, fmax)
         peaks = [float(np.max(y[x <= fmax])) for x, y in (ln.get_data() for ln in right.lines) if np.any(x <= fmax)]
         if peaks:  # DB_RANGE below the highest peak in view
             right.set_ylim(max(peaks) - DB_RANGE, max(peaks) + 5)
@@ -144,7 +162,7 @@ def history_and_spectrum(axes_row, rows, history, spectra, hist_path, spec_path,
         left.legend(fontsize=7, loc="upper right")
 
 
-def two_column_figure(layout, history_path, spectra_path, out, title, fmax_khz):
+def two_column_figure(layout, history_path, spectra_path, title, fmax_khz, log_frequency=False):
     history = read_csv(history_path)
     spectra = read_csv(spectra_path)
     need(history, ["t_s"] + [n for row in layout for n in row], history_path)
@@ -152,7 +170,8 @@ def two_column_figure(layout, history_path, spectra_path, out, title, fmax_khz):
     fig, axes = plt.subplots(len(layout), 2, figsize=(11, 1.75 * len(layout) + 1.0), dpi=110, squeeze=False,
                              sharex="col")
     for k, rows in enumerate(layout):
-        history_and_spectrum(axes[k], rows, history, spectra, history_path, spectra_path, fmax_khz)
+        history_and_spectrum(axes[k], rows, history, spectra, history_path, spectra_path, fmax_khz,
+                             log_frequency=log_frequency)
     axes[-1, 0].set_xlabel("time (ms)")
     axes[-1, 1].set_xlabel("frequency (kHz)")
     axes[0, 0].set_title("time history", fontsize=9)
@@ -160,15 +179,15 @@ def two_column_figure(layout, history_path, spectra_path, out, title, fmax_khz):
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out)
+    return fig
 
 
 def dynamics(args):
-    two_column_figure(DYNAMICS, args.history, args.spectra, args.out, args.title, args.fmax_kHz)
+    return two_column_figure(DYNAMICS, args.history, args.spectra, args.title, args.fmax_kHz)
 
 
 def inplane(args):
-    two_column_figure(INPLANE, args.history, args.spectra, args.out, args.title, args.fmax_kHz)
+    return two_column_figure(INPLANE, args.history, args.spectra, args.title, args.fmax_kHz, log_frequency=True)
 
 
 def overlay(args):
@@ -201,7 +220,7 @@ def overlay(args):
     if args.title:
         fig.suptitle(args.title)
     fig.tight_layout()
-    fig.savefig(args.out)
+    return fig
 
 
 def track(args):
@@ -238,7 +257,26 @@ def track(args):
     if args.title:
         fig.suptitle(args.title)
     fig.tight_layout()
-    fig.savefig(args.out)
+    return fig
+
+
+def nonzero_window(x, y, z, margin=0.25, min_cells=3):
+    """Index ranges [i0, i1) x [j0, j1) around the non-zero values, widened by `margin`
+    of their extent and by at least `min_cells` nodes each side; None when the field is
+    zero everywhere or its non-zero part spans most of the map already."""
+    jj, ii = np.nonzero(z)
+    if ii.size == 0:
+        return None
+    if x[ii.max()] - x[ii.min()] > 0.5 * (x[-1] - x[0]) and y[jj.max()] - y[jj.min()] > 0.5 * (y[-1] - y[0]):
+        return None
+
+    def span(c, lo, hi):
+        pad = margin * (c[hi] - c[lo])
+        a = min(int(np.searchsorted(c, c[lo] - pad)), lo - min_cells)
+        b = max(int(np.searchsorted(c, c[hi] + pad, side="right")), hi + 1 + min_cells)
+        return max(0, a), min(c.size, b)
+
+    return span(x, ii.min(), ii.max()) + span(y, jj.min(), jj.max())
 
 
 def field(args):
@@ -250,7 +288,12 @@ def field(args):
         fail(f"{args.csv}: {cols[args.column].size} rows are not a {x.size} x {y.size} tensor grid")
     z = cols[args.column].reshape(len(y), len(x)) * args.scale
     mm = 1e3  # mm on the axes: sliders are a millimetre long
-    fig, ax = plt.subplots(figsize=(7.0, 5.6), dpi=110)
+    window = nonzero_window(x, y, z) if args.zoom_nonzero else None
+    if window:
+        fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11.5, 5.6), dpi=110, gridspec_kw={"width_ratios": [1.6, 1]},
+                                       layout="constrained")
+    else:
+        fig, ax = plt.subplots(figsize=(7.0, 5.6), dpi=110)
     title = args.title
     norm = None
     lo, hi = float(np.min(z)), float(np.max(z))
@@ -269,14 +312,27 @@ def field(args):
             thresh = max(abs(lo), hi) * 1e-3
             norm = matplotlib.colors.SymLogNorm(linthresh=thresh, vmin=lo, vmax=hi, base=10)
         # else: nothing positive, a linear scale says it best
+    if norm is None:
+        norm = matplotlib.colors.Normalize(vmin=lo, vmax=hi)
     mesh = ax.pcolormesh(x * mm, y * mm, z, shading="nearest", cmap=args.cmap, norm=norm)
     ax.set_aspect("equal")
     ax.set_xlabel("x from leading edge (mm)")
     ax.set_ylabel("y from centre line, +OD (mm)")
     ax.set_title(title)
-    fig.colorbar(mesh, ax=ax, label=args.label or args.column, shrink=0.85)
-    fig.tight_layout()
-    fig.savefig(args.out)
+    if window:
+        i0, i1, j0, j1 = window
+        um = 1e6
+        zoom.pcolormesh(x[i0:i1] * um, y[j0:j1] * um, z[j0:j1, i0:i1], shading="nearest", cmap=args.cmap, norm=norm)
+        zoom.set_xlabel("x from leading edge (µm)")
+        zoom.set_ylabel("y (µm)")
+        zoom.set_title("zoom on the non-zero part (axes not to scale)", fontsize=9)
+        ax.add_patch(matplotlib.patches.Rectangle((x[i0] * mm, y[j0] * mm), (x[i1 - 1] - x[i0]) * mm,
+                                                  (y[j1 - 1] - y[j0]) * mm, fill=False, edgecolor="red", lw=1.2))
+        fig.colorbar(mesh, ax=[ax, zoom], label=args.label or args.column, shrink=0.85)
+    else:
+        fig.colorbar(mesh, ax=ax, label=args.label or args.column, shrink=0.85)
+        fig.tight_layout()
+    return fig
 
 
 def lines(args):
@@ -284,19 +340,27 @@ def lines(args):
     need(cols, [args.x] + args.y, args.csv)
     fig, axes = plt.subplots(len(args.y), 1, figsize=(7.5, 2.2 + 1.6 * len(args.y)), dpi=110, sharex=True,
                              squeeze=False)
+    x_factor, _ = display(args.x)
     for ax, name in zip(axes[:, 0], args.y):
-        ax.plot(cols[args.x], cols[name], lw=1.2)
-        ax.set_ylabel(name)
+        factor, unit = display(name)
+        values = cols[name] * factor
+        text = NAMES.get(name, name)
+        if name.endswith(LOG_MAGNITUDE) and np.any(values != 0):
+            values = np.abs(values)
+            ax.set_yscale("log")
+            text = f"|{text}|"
+        ax.plot(cols[args.x] * x_factor, values, lw=1.2, marker="." if len(values) < 50 else None)
+        ax.set_ylabel(f"{text} ({unit})" if unit else text, fontsize=8)
         ax.grid(True, alpha=0.3)
         if args.logx:
             ax.set_xscale("log")
-    axes[-1, 0].set_xlabel(args.x)
+    axes[-1, 0].set_xlabel(label(args.x))
     axes[0, 0].set_title(args.title)
     fig.tight_layout()
-    fig.savefig(args.out)
+    return fig
 
 
-def main():
+def parser():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
     f = sub.add_parser("field")
@@ -308,6 +372,8 @@ def main():
     f.add_argument("--cmap", default="viridis")
     f.add_argument("--scale", type=float, default=1.0, help="multiply values (1e9: m -> nm)")
     f.add_argument("--log", action="store_true", help="logarithmic colour scale (symmetric-log with values <= 0)")
+    f.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true",
+                   help="add a panel zoomed on where the field is non-zero (a contact patch)")
     f.set_defaults(run=field)
     ln = sub.add_parser("lines")
     ln.add_argument("csv")
@@ -343,8 +409,12 @@ def main():
     t.add_argument("--speed-m-s", dest="speed_m_s", type=float, default=0.0)
     t.add_argument("--fmax-kHz", dest="fmax_kHz", type=float, default=0.0)
     t.set_defaults(run=track)
-    args = p.parse_args()
-    args.run(args)
+    return p
+
+
+def main():
+    args = parser().parse_args()
+    args.run(args).savefig(args.out)
 
 
 if __name__ == "__main__":

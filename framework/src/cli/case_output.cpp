@@ -31,7 +31,7 @@ void write_case_fields(const std::filesystem::path& dir, const std::string& stem
   io::plot_field(csv, "h_m", dir / (stem + "_spacing.png"), "Local spacing h", "h (nm, log scale)", 1e9, true);
   if (c.contact)
     io::plot_field(csv, "contact_Pa", dir / (stem + "_contact.png"), "Contact pressure (" + c.contact.name + ")",
-                   "p_contact (MPa)", 1e-6);
+                   "p_contact (MPa)", 1e-6, false, /*zoom_nonzero=*/true);
 }
 
 void add_surface_results(io::Json& j, const SliderCase& c, const SurfaceLoads& s) {

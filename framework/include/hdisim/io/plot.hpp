@@ -13,12 +13,16 @@ namespace hdisim::io {
 // on the plot; values are multiplied by `scale` (1e9 to show metres as nm) and drawn
 // on a logarithmic colour scale when `log_colour` (symmetric-log when some values
 // are <= 0, as spacing in contact). A uniform field (contact pressure off contact) is
-// drawn as such. Returns false (after a warning on stderr) when the plot could not be made.
+// drawn as such. `zoom_nonzero` adds a panel zoomed on where the field is non-zero
+// (a contact patch a few um long would be a sliver on the whole slider). Returns false
+// (after a warning on stderr) when the plot could not be made.
 bool plot_field(const std::filesystem::path& csv, const std::string& column,
                 const std::filesystem::path& png, const std::string& title, const std::string& label,
-                double scale = 1.0, bool log_colour = false);
+                double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false);
 
-// Time histories or any y-versus-x table: columns `ys` of a table CSV against `x`.
+// Time histories or any y-versus-x table: columns `ys` of a table CSV against `x`, in
+// display units by their SI suffix (nm, urad, mN, ms), scaled errors (`*_error_1`) as
+// magnitudes on a log axis.
 bool plot_lines(const std::filesystem::path& csv, const std::string& x, const std::vector<std::string>& ys,
                 const std::filesystem::path& png, const std::string& title, bool logx = false);
 
@@ -28,7 +32,9 @@ bool plot_lines(const std::filesystem::path& csv, const std::string& x, const st
 // (f_Hz and <signal>2_per_Hz; signal::write_spectra_csv).
 bool plot_dynamics(const std::filesystem::path& history_csv, const std::filesystem::path& spectra_csv,
                    const std::filesystem::path& png, const std::string& title);
-// The same layout for the in-plane signals: x, y, yaw, friction (x, y), shear (x, y).
+// The same layout for the in-plane signals: x, y, yaw, friction (x, y), shear (x, y),
+// the spectra on a logarithmic frequency axis (an 8 kHz suspension mode beside 1 MHz
+// air-bearing modes).
 bool plot_inplane(const std::filesystem::path& history_csv, const std::filesystem::path& spectra_csv,
                   const std::filesystem::path& png, const std::string& title);
 
