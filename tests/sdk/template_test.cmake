@@ -88,4 +88,14 @@ execute_process(COMMAND ${hdisim} check ${WORK_DIR}/friction.toml --set friction
 if(NOT rc EQUAL 1 OR NOT err MATCHES "\\[friction\\] stribeck_speed_m_s: expected a value > 0, got 0")
   message(FATAL_ERROR "expected a range error (exit 1), got exit ${rc}:\n${err}")
 endif()
-message(STATUS "template plugins built out of tree, loaded and evaluated: Qbar(1) = 11.0298, friction=stribeck")
+# The friction law on its own through the installed hdisim, as docs/plugin-guide.md §7
+# tells plugin authors: mu(20 m/s) = 0.3 + 0.2 exp(-2) = 0.3270671 at 2 MPa, opposing
+# the slider's sliding at -20 m/s.
+run_step("hdisim inspect friction" ${hdisim} inspect friction stribeck --p 2e6 --vx -20 --set stribeck_speed_m_s=10
+  --plugin-path ${WORK_DIR}/template-build)
+if(NOT step_out MATCHES "^p_Pa,vx_m_s,vy_m_s,tx_Pa,ty_Pa\n2e[+]06,-20,0,([^,]+),0\n$")
+  message(FATAL_ERROR "unexpected inspect friction output:\n${step_out}")
+endif()
+expect_between("tx(2 MPa, -20 m/s)" "${CMAKE_MATCH_1}" 654134.0 654134.3)
+message(STATUS "template plugins built out of tree, loaded and evaluated: Qbar(1) = 11.0298, friction=stribeck, "
+               "tx = ${CMAKE_MATCH_1} Pa")

@@ -13,6 +13,7 @@
   X(slip)                       \
   X(adhesion)                   \
   X(contact)                    \
+  X(friction)                   \
   X(disk_profile)
 
 namespace hdisim::cli {

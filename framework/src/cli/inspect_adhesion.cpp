@@ -27,7 +27,9 @@ InspectKind inspect_adhesion() {
   return {"adhesion",
           "prints h_m,p_Pa as CSV: the pressure on the slider (negative pulls it toward the disk) at each local "
           "spacing h of the mean surfaces, zero and negative (contact) included.",
-          {{"h", 0, "LIST", "adhesion: comma-separated spacings in metres, any sign (default 0.2e-9,...,5e-9)"}},
+          {{"h", 0, "LIST",
+            "adhesion: comma-separated spacings in metres, any sign (default 0.2e-9,...,5e-9); friction: one "
+            "spacing (default 0)"}},
           run};
 }
 
