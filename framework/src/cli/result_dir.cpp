@@ -7,7 +7,6 @@
 #include <cmath>
 #include <fstream>
 #include <new>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "hdisim/cli/command.hpp"
@@ -90,27 +89,7 @@ fs::path output_dir(const RunConfig& config, const std::string& command) {
 fs::path output_dir_of_unloaded(const fs::path& config_file, const std::vector<std::string>& overrides,
                                 const std::optional<std::string>& dash_o, const std::string& command) {
   if (dash_o) return *dash_o;
-  // As the loader would read them: the last override wins, a TOML string or a bare word.
-  std::optional<std::string> given;
-  for (const auto& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos) continue;
-    std::string key = o.substr(0, eq), value = o.substr(eq + 1);
-    key.erase(0, key.find_first_not_of(" \t"));
-    key.erase(key.find_last_not_of(" \t") + 1);
-    if (key != "output.dir") continue;
-    try {
-      const toml::table t = toml::parse("v = " + value);
-      if (auto s = t["v"].value<std::string>()) given = *s;
-    } catch (const toml::parse_error&) {
-      given = value;
-    }
-  }
-  if (!given) try {
-      const toml::table t = toml::parse_file(config_file.string());
-      if (auto s = t["output"]["dir"].value<std::string>()) given = *s;
-    } catch (const std::exception&) {  // unreadable or malformed: the default folder
-    }
+  const auto given = unchecked_string(config_file, overrides, "output.dir");
   if (given && !given->empty()) return *given;
   std::string name = config_file.stem().string();
   if (name.empty()) name = "hdisim";

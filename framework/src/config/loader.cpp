@@ -295,4 +295,21 @@ RunConfig load_config_text(std::string_view toml, const std::string& source_name
   return load(toml, source_name, {}, overrides, registry, {});
 }
 
+std::optional<std::string> unchecked_string(const fs::path& file, const std::vector<std::string>& overrides,
+                                            const std::string& dotted) {
+  const TextFile text = read_text_file(file);
+  if (!text.ok()) return std::nullopt;
+  try {
+    toml::table root = parse_toml(text.text, file.string());
+    Diagnostics diag(file.string());
+    for (const auto& o : overrides) try {
+        apply_overrides(root, {o}, diag);
+      } catch (const ConfigError&) {  // a malformed override says nothing about this key
+      }
+    if (auto v = root.at_path(dotted).value<std::string>()) return *v;
+  } catch (const ConfigError&) {  // malformed TOML
+  }
+  return std::nullopt;
+}
+
 }  // namespace hdisim

@@ -56,8 +56,8 @@ class RunFailure : public std::runtime_error {
 // out/<config file name>/<command>, so that the commands of one config keep apart
 // (`hdisim compare` takes one command's folders). An empty command: out/<config name>.
 std::filesystem::path output_dir(const RunConfig& config, const std::string& command);
-// The same when the config did not load: -o, else the last --set output.dir, else the
-// file's [output] dir if it parses as TOML, else the default above.
+// The same when the config did not load: -o, else [output] dir as the file and the
+// --set overrides give it (config/loader.hpp, unchecked_string), else the default above.
 std::filesystem::path output_dir_of_unloaded(const std::filesystem::path& config_file,
                                              const std::vector<std::string>& overrides,
                                              const std::optional<std::string>& dash_o, const std::string& command);

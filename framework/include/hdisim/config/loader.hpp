@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -50,5 +51,12 @@ RunConfig load_config(const std::filesystem::path& file, const std::vector<std::
                       PluginRegistry& registry, const std::vector<OverrideOrigin>& origins = {});
 RunConfig load_config_text(std::string_view toml, const std::string& source_name,
                            const std::vector<std::string>& overrides, PluginRegistry& registry);
+
+// The string at `dotted` ("output.dir") of the file with the overrides applied (those
+// that apply), nothing else read or checked: what a config that does not load says
+// about where its command would have written. nullopt when the file cannot be read or
+// parsed, or the value is absent or no string.
+std::optional<std::string> unchecked_string(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                                            const std::string& dotted);
 
 }  // namespace hdisim
