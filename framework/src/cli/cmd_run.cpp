@@ -1,12 +1,11 @@
 // `hdisim run CONFIG`: the six-DOF dynamic simulation (docs/physics/dynamics.md).
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
-#include <signal.h>
 #include <cstdio>
 #include <iostream>
 
