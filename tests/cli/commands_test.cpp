@@ -198,7 +198,7 @@ TEST(CliInspect, Errors) {
   EXPECT_EQ(r.err, "hdisim inspect: error: --D: every value must be a finite number > 0, got 0\n");
   r = run({"inspect", "slpi", "fixture_linear"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "hdisim inspect: unknown kind 'slpi'; did you mean 'slip'? supported: slip, adhesion, contact, disk_profile\n"
+  EXPECT_EQ(r.err, "hdisim inspect: unknown kind 'slpi'; did you mean 'slip'? supported: slip, adhesion, contact, friction, disk_profile\n"
                    "(see `hdisim inspect --help`)\n");
 }
 

@@ -19,7 +19,7 @@ TEST(ConfigValues, EveryFrameworkSectionHasDefaultsEvenWhenAbsent) {
     EXPECT_EQ(params.values().size(), declared.specs().size()) << s.name;
   }
   EXPECT_EQ(c.section("air").real("pressure_Pa"), 101325.0);
-  EXPECT_EQ(c.section("output").string("dir"), "out");
+  EXPECT_EQ(c.section("output").string("dir"), "");  // each command's own folder (cli/result_dir.hpp)
   EXPECT_EQ(c.sections.size(), hdisim::framework_sections().size());
   EXPECT_TRUE(c.path.empty());
 }
