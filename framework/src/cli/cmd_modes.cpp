@@ -27,7 +27,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   auto registry = make_registry(args);
   std::vector<std::string> extra;
   if (const auto at = args.value("at")) extra.push_back("modes.at=" + *at);
-  RunConfig config = load_run_config(args, registry, extra);
+  RunConfig config = load_command_config(args, registry, "modes", extra);
   if (const auto at = args.value("at")) config.origins["modes.at"] = {"--at " + *at, 0, 0};
   ResultDir results(config, "modes");
   return results.run([&] {

@@ -119,7 +119,7 @@ std::vector<std::string> import_cml_files(const fs::path& run_file, const fs::pa
   const fs::path railp = canonical_or_self(rail_file);
   const fs::path rel = railp.lexically_relative(dir);
   const std::string abs_in_config = (rel.empty() ? railp : rel).generic_string();
-  CmlImport imp = cml_to_config(run, rail, abs_in_config, "out/" + config_file.stem().string());
+  CmlImport imp = cml_to_config(run, rail, abs_in_config);
   std::vector<std::string> warnings = imp.warnings;
   check_import(imp, config_file.string(), dir, registry, warnings);
   write_text(config_file, imp.toml);
@@ -220,7 +220,7 @@ CmlExport cml_from_config(const RunConfig& config, const PluginRegistry& registr
     refuse("slip", "model",
            "CML Air has no such slip model: expected one of continuum, first_order, second_order, fukui_kaneko, "
            "wu_bogy_first, wu_bogy_second (CML imodel 0, 1, 2, 3, 11, 22), got \"" + slip->name +
-               "\"; set [slip] model to one of them (in a copy of the config: its own keys go with it)");
+               "\"; choose one of them (e.g. --set slip.model=fukui_kaneko)");
   if (slip->name == "fukui_kaneko" && slip->params.has("table") && slip->params.string("table") != "exact")
     refuse("slip", "table",
            "CML Air interpolates a table of the exact Fukui-Kaneko solution: expected \"exact\", got \"" +
