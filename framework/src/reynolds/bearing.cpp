@@ -46,6 +46,16 @@ ParamList ReynoldsOptions::params() {
          "Departure of the recess depth from linear between neighbouring samples that marks a "
          "step: faces crossed by one are sub-sampled so the flux through them conserves mass.")
       .positive();
+  p.string("face_depth", "sampled",
+           "How the recess depth enters the film between two nodes. sampled: the rectangle between "
+           "them is sampled and a step is placed where it is (faces it crosses become strips of "
+           "segments in series, exact for piecewise-constant depth). cml_face_line: CML Air's rule, "
+           "for comparisons with CML only: the depth at 10 (x faces) or 20 (y faces) points along "
+           "the control-volume face, the face two films side by side at the largest and smallest "
+           "of them covering the fractions that give their mean; a step parallel to the faces is "
+           "solved as if it lay at the node of its control volume (an error of up to half a cell; "
+           "docs/reynolds.md, docs/validation.md).")
+      .choices({"sampled", "cml_face_line"});
   p.integer("threads", 0,
             "Threads for the residual and Jacobian assembly and the Krylov solver (0: all cores). "
             "Results are bitwise the same for any count; on a machine whose cores are busy, 1 "
@@ -69,6 +79,7 @@ ReynoldsOptions ReynoldsOptions::from(const Params& p) {
   o.coarsest_nodes = static_cast<int>(p.integer("coarsest_nodes"));
   o.spacing_floor_m = p.real("spacing_floor_m");
   o.step_tolerance_m = p.real("step_tolerance_m");
+  o.face_depth = p.string("face_depth");
   o.threads = static_cast<int>(p.integer("threads"));
   o.reuse_preconditioner = p.boolean("reuse_preconditioner");
   return o;
@@ -177,8 +188,12 @@ struct BearingSolver::Impl {
     if (!(air.pressure_Pa > 0) || !(air.viscosity_Pa_s > 0) || !(air.mean_free_path_m > 0))
       throw std::invalid_argument("Reynolds: the air's pressure, viscosity and mean free path must be > 0");
     scales = Scales::make(grid.x_m.back(), air);
+    if (opt.face_depth != "sampled" && opt.face_depth != "cml_face_line")
+      throw std::invalid_argument("Reynolds: [solver] face_depth must be sampled or cml_face_line, not \"" +
+                                  opt.face_depth + "\"");
     SamplingOptions sampling;
     sampling.step_tolerance_m = opt.step_tolerance_m;
+    sampling.cml_face_line = opt.face_depth == "cml_face_line";
 
     // Nested grids for sequencing, finest last.
     std::vector<std::vector<std::size_t>> xi{{}}, yj{{}};

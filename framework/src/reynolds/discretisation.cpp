@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bernoulli.hpp"
+#include "cml_face_line.hpp"
 #include "parallel.hpp"
 #include "hdisim/core/disk_velocity.hpp"
 #include "hdisim/reynolds/bearing.hpp"
@@ -170,12 +171,6 @@ void Level::build_faces(FaceSet& fs, bool x_faces, const RecessMap& geometry,
       const Velocity2 v = disk_velocity(disk, length_m_, xm, ym);
       fs.lambda.push_back(scales_.lambda_per_speed * (x_faces ? v.u_m_s : v.v_m_s));
 
-      bool step = false;
-      for (int r = 0; r < 3 && !step; ++r) {
-        const std::size_t S = 2 * ls + r, T = 2 * lt - 1 + r;
-        step = kink(s0, 0.5 * (s0 + s1), s1, d2(2 * ls, T), d2(2 * ls + 1, T), d2(2 * ls + 2, T)) > tol ||
-               kink(t0, tn, t1, d2(S, 2 * lt - 1), d2(S, 2 * lt), d2(S, 2 * lt + 1)) > tol;
-      }
       auto add_segment = [&](double w, double s, double x, double y, double d) {
         fs.seg_w.push_back(w);
         fs.seg_s.push_back(s);
@@ -183,6 +178,35 @@ void Level::build_faces(FaceSet& fs, bool x_faces, const RecessMap& geometry,
         fs.seg_y_m.push_back(y);
         fs.seg_d_m.push_back(d);
       };
+      if (sampling.cml_face_line) {
+        // The face line at the midpoint between the nodes, across the control volume.
+        double x0, y0, x1, y1;
+        point(0.5 * (s0 + s1), t0, x0, y0);
+        point(0.5 * (s0 + s1), t1, x1, y1);
+        const FaceLineDepths fl =
+            cml_face_line(geometry, x0, y0, x1, y1, x_faces ? kCmlXFaceSamples : kCmlYFaceSamples);
+        const double c = fl.deep_fraction();
+        if (fl.level()) {
+          fs.strip_w.push_back(1.0);
+          add_segment(1.0, 0.5, xm, ym, fl.mean_m);
+          fs.seg_begin.push_back(static_cast<std::uint32_t>(fs.seg_w.size()));
+        } else {
+          ++fs.step_faces;
+          for (const auto& [w, d] : {std::pair{c, fl.max_m}, std::pair{1 - c, fl.min_m}}) {
+            fs.strip_w.push_back(w);
+            add_segment(1.0, 0.5, xm, ym, d);
+            fs.seg_begin.push_back(static_cast<std::uint32_t>(fs.seg_w.size()));
+          }
+        }
+        fs.strip_begin.push_back(static_cast<std::uint32_t>(fs.strip_w.size()));
+        return;
+      }
+      bool step = false;
+      for (int r = 0; r < 3 && !step; ++r) {
+        const std::size_t S = 2 * ls + r, T = 2 * lt - 1 + r;
+        step = kink(s0, 0.5 * (s0 + s1), s1, d2(2 * ls, T), d2(2 * ls + 1, T), d2(2 * ls + 2, T)) > tol ||
+               kink(t0, tn, t1, d2(S, 2 * lt - 1), d2(S, 2 * lt), d2(S, 2 * lt + 1)) > tol;
+      }
       if (!step) {
         fs.strip_w.push_back(1.0);
         add_segment(1.0, 0.5, xm, ym, d2(2 * ls + 1, 2 * lt));

@@ -45,6 +45,8 @@ struct SamplingOptions {
   // by O(merge_relative^2), and wall profiles (ramps) stay a few segments.
   double merge_relative = 0.02;
   double merge_reference_m = 5e-9;
+  // CML Air's face rule instead ([solver] face_depth = "cml_face_line", cml_face_line.hpp).
+  bool cml_face_line = false;
 
   bool same_level(double d1, double d2) const {
     const double tol = std::max(step_tolerance_m, merge_relative * (std::min(d1, d2) + merge_reference_m));

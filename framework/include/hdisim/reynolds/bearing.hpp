@@ -34,6 +34,10 @@ struct ReynoldsOptions {
   int coarsest_nodes = 33;      // grid sequencing stops before a level smaller than this
   double spacing_floor_m = 0;   // > 0: spacings below it are raised to it; 0: h <= 0 throws
   double step_tolerance_m = 0.5e-9;  // depth departure from linear that marks a recess step
+  // How the recess depth enters the film between two nodes: "sampled" (hdisim's: the
+  // rectangle between the nodes sampled, steps located where they are) or
+  // "cml_face_line" (CML Air's: the face line only, for comparisons with CML).
+  std::string face_depth = "sampled";
   ShearOptions shear;                // the [shear] section (not [solver]): set it from ShearOptions::from
   // Threads of the assembly and the linear solver; 0: all cores. Results are bitwise
   // the same for any count (docs/reynolds.md, "Threads").
