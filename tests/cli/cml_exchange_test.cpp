@@ -109,7 +109,7 @@ TEST(CmlExport, RunValuesInCmlsUnits) {
   const RunConfig cfg = load_config(kData / "femto_mtp_fk.toml", {}, reg);
   const cli::CmlExport e = cli::cml_from_config(cfg, reg);
   const CmlRun back = parse_cml_run(write_cml_run(e.run), "Run.dat");
-  EXPECT_DOUBLE_EQ(back.f0_kg, 0.0147 / 9.80665);
+  EXPECT_DOUBLE_EQ(back.f0_kg, 0.0147 / 9.81);
   EXPECT_EQ(back.rpms, (std::vector<double>{10000.0}));
   EXPECT_EQ(back.radii_m, (std::vector<double>{0.0229}));
   EXPECT_EQ(back.imodel, 3);

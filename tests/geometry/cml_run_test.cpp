@@ -4,6 +4,8 @@
 // the micro-trailing-pad slider exported by hdisim.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <toml++/toml.h>
 
 #include "hdisim/geometry/cml_run.hpp"
@@ -196,7 +198,7 @@ TEST(CmlRun, ImportsContactAdhesionAndFrictionIntoPluginKeys) {
   EXPECT_DOUBLE_EQ(real_at(t, "attitude", "roll_rad"), -2e-6);
   EXPECT_EQ(string_at(t, "slip", "model"), "wu_bogy_second");  // imodel 22
   EXPECT_EQ(string_at(t, "shear", "mean_free_path"), "ambient");
-  EXPECT_DOUBLE_EQ(real_at(t, "suspension", "preload_N"), 2.5e-3 * 9.80665);
+  EXPECT_DOUBLE_EQ(real_at(t, "suspension", "preload_N"), 2.5e-3 * 9.81);
   EXPECT_DOUBLE_EQ(real_at(t, "suspension", "load_x_offset_m"), 1e-5);
   EXPECT_DOUBLE_EQ(real_at(t, "suspension", "load_y_offset_m"), -2e-6);
   EXPECT_DOUBLE_EQ(real_at(t, "suspension", "pitch_torque_N_m"), 0.4e-6);
@@ -248,7 +250,7 @@ TEST(CmlRun, OlderLayoutImportsWithCmlsDefaults) {
   const CmlImport imp =
       cml_to_config(read_cml_run(cml_data() / "legacy" / "Run.dat"), read_cml_rail(features_rail()), "Rail.dat");
   const toml::table t = toml::parse(imp.toml);
-  EXPECT_DOUBLE_EQ(real_at(t, "air", "mean_free_path_m"), 68.63e-9);  // no Additional Parameters: standard air
+  EXPECT_NEAR(real_at(t, "air", "mean_free_path_m"), 68.6348e-9, 1e-13);  // no Additional Parameters: standard air
   EXPECT_EQ(string_at(t, "slip", "model"), "first_order");
   EXPECT_FALSE(t.contains("adhesion"));  // icmodel 3 without Hamaker constants: nothing to import
   ASSERT_EQ(imp.warnings.size(), 1u);
@@ -344,17 +346,37 @@ TEST(CmlRun, MalformedFilesNameFileLineAndField) {
             "do_humidity    humidity', got the end of the section");
 }
 
-TEST(CmlRun, StandardAirAtAnotherTemperatureIsRefused) {
+// CML's standard air (mult.f90, setAlt), checked against values that do not come from
+// its formulas: at 25 C and sea level the figures the project used before it had them
+// (PHYSICS.md: 68.63 nm, 1.8372e-5 Pa s), at 1000 m the U.S. Standard Atmosphere 1976
+// pressure (89 874.6 Pa), and the kinetic-theory scaling lambda ~ T / p.
+TEST(CmlRun, StandardAirFollowsCmlsFormulas) {
   std::string text = test::replace_line(test::read_file(features_run()), 82, "  1                  1         1");
-  text = test::replace_line(text, 84, "  30.0      0              40.000000");
-  const CmlRun run = parse_cml_run(text, "warm.dat");
+  const CmlAir sea = cml_air(parse_cml_run(text, "std.dat"));
+  EXPECT_EQ(sea.pressure_Pa, 101325.0);
+  EXPECT_NEAR(sea.viscosity_Pa_s, 1.8372e-5, 3e-5 * 1.8372e-5);  // 5 digits
+  EXPECT_NEAR(sea.mean_free_path_m, 68.63e-9, 1e-4 * 68.63e-9);
+  EXPECT_EQ(sea.altitude_m, 0.0);
+
+  // 60 C at 1000 m (the lowest of the two altitudes: CML sorts them and runs the first).
+  text = test::replace_line(text, 11, " 2             2              2              0");
+  text = test::replace_line(text, 19, "   3.0000E+003  1.0000E+003");
+  text = test::replace_line(text, 84, "  60.0      0              40.000000");
+  const CmlAir warm = cml_air(parse_cml_run(text, "warm.dat"));
+  EXPECT_EQ(warm.altitude_m, 1000.0);
+  EXPECT_NEAR(warm.pressure_Pa, 89874.6, 2.0);
+  const double T25 = 298.15, T60 = 333.15;
+  EXPECT_NEAR(warm.viscosity_Pa_s / sea.viscosity_Pa_s, std::pow(T60 / T25, 1.5) * (T25 + 110.4) / (T60 + 110.4), 1e-12);
+  EXPECT_NEAR(warm.mean_free_path_m / sea.mean_free_path_m, (T60 / T25) * (sea.pressure_Pa / warm.pressure_Pa), 1e-12);
+
+  text = test::replace_line(text, 19, "   5.0000E+004  1.0000E+005");
   try {
-    cml_air(run);
+    cml_air(parse_cml_run(text, "high.dat"));
     FAIL() << "no error";
   } catch (const GeometryError& e) {
-    EXPECT_EQ(e.line(), 84);
-    EXPECT_NE(std::string(e.what()).find("warm.dat:84: use_standard_air: use_standard_air = 1 at 30 C: hdisim knows "
-                                         "CML's standard air only at 25 C"),
+    EXPECT_EQ(e.line(), 19);
+    EXPECT_NE(std::string(e.what()).find("high.dat:19: altitudes: use_standard_air = 1 at altitude 50000 m: CML's "
+                                         "barometric formula holds below 44.3 km"),
               std::string::npos)
         << e.what();
   }

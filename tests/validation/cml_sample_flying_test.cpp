@@ -65,7 +65,7 @@ TEST(CmlSample, GreenwoodWilliamsonContactAt1000RpmConverges) {
               r.attitude.fh_m * 1e9, r.bearing.fh_min_m * 1e9, surface.contact.fz_N, surface.adhesion.fz_N);
   // In contact, but carried mostly by the air: the asperities within a few sigma (0.5 nm).
   EXPECT_GT(surface.contact.fz_N, 1e-3);
-  EXPECT_LT(surface.contact.fz_N, 0.5 * 3.7e-3 * 9.80665);
+  EXPECT_LT(surface.contact.fz_N, 0.5 * 3.7e-3 * 9.81);
   EXPECT_LT(r.bearing.fh_min_m, 2e-9);
   EXPECT_GT(r.bearing.fh_min_m, 0.0);
 }

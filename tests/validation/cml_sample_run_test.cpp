@@ -98,8 +98,8 @@ TEST(CmlSample, ImportsTheSampleIntoHdisimKeys) {
   const toml::table t = toml::parse(imp.toml);
   // Standard air at 25 C (docs/physics/conventions.md), not the file's 63.5 nm and 1.86e-5 Pa s.
   EXPECT_DOUBLE_EQ(real_at(t, "air", "pressure_Pa"), 101325.0);
-  EXPECT_DOUBLE_EQ(real_at(t, "air", "viscosity_Pa_s"), 1.8372e-5);
-  EXPECT_DOUBLE_EQ(real_at(t, "air", "mean_free_path_m"), 68.63e-9);
+  EXPECT_NEAR(real_at(t, "air", "viscosity_Pa_s"), 1.837234e-5, 1e-11);
+  EXPECT_NEAR(real_at(t, "air", "mean_free_path_m"), 68.6348e-9, 1e-13);
   EXPECT_DOUBLE_EQ(real_at(t, "slider", "length_m"), 8.435e-4);
   EXPECT_DOUBLE_EQ(real_at(t, "slider", "width_m"), 7.0e-4);
   EXPECT_DOUBLE_EQ(real_at(t, "slider", "thickness_m"), 2.3e-4);
@@ -119,7 +119,7 @@ TEST(CmlSample, ImportsTheSampleIntoHdisimKeys) {
   EXPECT_DOUBLE_EQ(real_at(t, "attitude", "pitch_rad"), 4.5e-5);
   EXPECT_EQ(t["slip"]["model"].value<std::string>().value_or(""), "fukui_kaneko");
   EXPECT_EQ(t["shear"]["mean_free_path"].value<std::string>().value_or(""), "ambient");
-  EXPECT_DOUBLE_EQ(real_at(t, "suspension", "preload_N"), 3.7e-3 * 9.80665);
+  EXPECT_DOUBLE_EQ(real_at(t, "suspension", "preload_N"), 3.7e-3 * 9.81);
   EXPECT_DOUBLE_EQ(real_at(t, "suspension", "pitch_torque_N_m"), 0.65e-6);
   EXPECT_DOUBLE_EQ(real_at(t, "suspension", "pitch_stiffness_N_m_rad"), 1.745e-5);
   // use_imf = 1 with no contact model: the Lennard-Jones force with both constants.

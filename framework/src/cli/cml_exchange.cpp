@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kGravity = 9.80665;  // CML's loads are in kg (gram-force)
 
 fs::path canonical_or_self(const fs::path& p) {
   std::error_code ec;
@@ -240,7 +239,7 @@ CmlExport cml_from_config(const RunConfig& config, const PluginRegistry& registr
            "CML's load parameters are those of the \"linear\" suspension: expected \"linear\", got " +
                (susp ? "\"" + susp->name + "\"" : std::string("none")));
   const Params& s = susp->params;
-  r.f0_kg = s.real("preload_N") / kGravity;
+  r.f0_kg = s.real("preload_N") / kCmlNewtonsPerKg;
   r.xf0_m = s.real("load_x_offset_m");
   r.yf0_m = s.real("load_y_offset_m");
   r.xfs_uN_m = s.real("pitch_torque_N_m") * 1e6;

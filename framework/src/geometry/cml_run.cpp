@@ -379,18 +379,6 @@ CmlRun read_cml_run(const std::filesystem::path& file) {
   return parse_cml_run(os.str(), file.string());
 }
 
-CmlAir cml_air(const CmlRun& run) {
-  if (run.use_standard_air == 0) return {run.p0_Pa, run.viscosity_Pa_s, run.mean_free_path_m};
-  if (std::abs(run.temperature_C - 25.0) > 0.01) {
-    std::ostringstream os;
-    os << "use_standard_air = 1 at " << run.temperature_C
-       << " C: hdisim knows CML's standard air only at 25 C (p = 101325 Pa, lambda = 68.63 nm, mu = 1.8372e-5 Pa s) "
-          "and does not guess its temperature rule; set use_standard_air = 0 and the air values you want";
-    throw GeometryError(run.source, run.line("temperature"), "use_standard_air", os.str());
-  }
-  return {101325.0, 1.8372e-5, 68.63e-9};
-}
-
 // CML Air's iqpo (flow.f90): 0 continuum, 1 first order, 2 second order, 3 and 4
 // Fukui-Kaneko (3 is read as the tabulated exact solution, 4 computes it directly),
 // 11 and 22 Wu and Bogy's new first and second order. Others (15, 6, 8) have no plugin.
@@ -554,7 +542,7 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
     return run.source + ":" + std::to_string(run.line(field)) + ": " + field + ": ";
   };
   Writer w(out);
-  const double g = 9.80665;  // CML gives the load in kg (gram-force)
+  const double g = kCmlNewtonsPerKg;  // CML gives the load in kg
   const double L = rail.length_m, W = rail.width_m;
 
   std::ostringstream head;
@@ -568,8 +556,9 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
   w.section("air");
   if (run.use_standard_air) {
     std::ostringstream c;
-    c << "use_standard_air = 1: CML's standard air at " << run.temperature_C << " C replaces the file's values (p0 = "
-      << num(run.p0_Pa) << ", al = " << num(run.mean_free_path_m) << ", vis = " << num(run.viscosity_Pa_s) << ")";
+    c << "use_standard_air = 1: CML's standard air at " << run.temperature_C << " C, altitude " << num(air.altitude_m)
+      << " m (mult.f90, setAlt) replaces the file's values (p0 = " << num(run.p0_Pa)
+      << ", al = " << num(run.mean_free_path_m) << ", vis = " << num(run.viscosity_Pa_s) << ")";
     w.comment(c.str());
     for (const auto& [k, v] : {std::pair<const char*, double>{"pressure_Pa", air.pressure_Pa},
                                {"viscosity_Pa_s", air.viscosity_Pa_s},
@@ -603,11 +592,19 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
       w.comment("  radius_m = " + num(run.radii_m[k]) + ", skew_deg = " + num(run.skews_deg[k]));
     for (std::size_t k = 1; k < run.rpms.size(); ++k) w.comment("  rpm = " + num(run.rpms[k]));
   }
-  for (double a : run.altitudes_m)
-    if (a != 0) {
-      warn.push_back(at("altitudes") + "altitude " + num(a) + " m is not imported (set [air] pressure_Pa for it)");
-      break;
-    }
+  // CML runs its first altitude after sorting them; with the file's own air it ignores
+  // them all (init.f90, CheckAlts).
+  const bool other_altitudes = run.use_standard_air ? run.altitudes_m.size() > 1
+                                                    : std::any_of(run.altitudes_m.begin(), run.altitudes_m.end(),
+                                                                  [](double a) { return a != 0; });
+  if (other_altitudes)
+    warn.push_back(at("altitudes") +
+                   (run.use_standard_air
+                        ? "the run file lists " + std::to_string(run.altitudes_m.size()) +
+                              " altitudes; only CML's first (the lowest, " + num(air.altitude_m) +
+                              " m) is imported, in the standard air's pressure"
+                        : std::string("CML Air ignores altitudes with use_standard_air = 0 (init.f90, CheckAlts); "
+                                      "so does the import")));
 
   w.section("grid");
   for (const auto& [k, n] : {std::pair<const char*, int>{"nx", run.nx}, {"ny", run.ny}}) {
@@ -661,7 +658,7 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
 
   w.section("suspension");
   w.key("model", toml_quoted("linear"), run.source, 0, "Load Parameters");
-  w.real("preload_N", run.f0_kg * g, run, "f0", "f0 = " + num(run.f0_kg) + " kg x 9.80665");
+  w.real("preload_N", run.f0_kg * g, run, "f0", "f0 = " + num(run.f0_kg) + " kg x 9.81 N/kg, CML's");
   w.real("load_x_offset_m", run.xf0_m, run, "xf0");
   w.real("load_y_offset_m", run.yf0_m, run, "yf0");
   w.real("pitch_torque_N_m", run.xfs_uN_m * 1e-6, run, "xfs", "xfs = " + num(run.xfs_uN_m) + " uN m");

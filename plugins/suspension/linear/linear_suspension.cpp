@@ -24,7 +24,7 @@ class LinearSuspension final : public hdisim::SuspensionModel {
 
   static hdisim::ParamList params() {
     hdisim::ParamList p;
-    p.real("preload_N", 0.0147, "N", "Gram load pressing the slider toward the disk (CML f0 x g).").non_negative();
+    p.real("preload_N", 0.0147, "N", "Gram load pressing the slider toward the disk (CML: f0 x 9.81 N/kg).").non_negative();
     p.real("load_x_offset_m", 0.0, "m", "Load point offset from the slider centre, +x toward the trailing edge (CML xf0).");
     p.real("load_y_offset_m", 0.0, "m", "Load point offset from the slider centre, +y toward the OD (CML yf0).");
     p.real("pitch_torque_N_m", 0.0, "N m", "Static pitch torque; positive raises the leading edge (CML xfs).");

@@ -79,11 +79,26 @@ CmlRun parse_cml_run(std::string_view text, const std::string& source_name);
 // hold (a radius without its skew, an empty list of radii or rpms).
 std::string write_cml_run(const CmlRun& run);
 
-// CML's standard air (use_standard_air = 1), known at 25 C only: p = 101325 Pa,
-// lambda = 68.63 nm, mu = 1.8372e-5 Pa s (docs/physics/conventions.md). Throws
-// GeometryError for another temperature rather than guessing CML's rule.
+// The air CML Air runs with. use_standard_air = 0: the file's p0, vis, al.
+// use_standard_air = 1 (CML's default), CML's standard air (cml-berkeley/cmlair
+// mult.f90, setAlt; docs/physics/conventions.md): at T = 273.15 K + temperature and
+// CML's first altitude a (the lowest; 0 when the file lists none),
+//   p   = 101325 Pa (1 - 0.0065 a / 288.16)^5.256        (barometric, 6.5 K/km lapse)
+//   mu  = 1.458e-6 T^1.5 / (T + 110.4) Pa s                (Sutherland)
+//   lam = R* T / (sqrt(2) pi d^2 N_A p), R* = 8.31432 J/(mol K), d = 0.365 nm,
+//         N_A = 6.02213e23 /mol                           (hard-sphere mean free path)
+// At 25 C and sea level: 101325 Pa, 1.837234e-5 Pa s, 68.6348 nm. Throws GeometryError
+// (at the temperature or altitude line) where these have no meaning (T <= 0 K, an
+// altitude above the formula's 44 km).
+// Newtons per kilogram of CML's loads (f0 in kg): CML divides every force by 9.81, not
+// by the standard 9.80665 (cml-berkeley/cmlair mult.f90, setAlt: p0xl = p0 L^2 / 9.81;
+// force.f90: the same 9.81 in the intermolecular, contact and shear forces), so its
+// f0 balances f0 x 9.81 N. Its torques (uN m) are exact: both sides carry the 9.81.
+inline constexpr double kCmlNewtonsPerKg = 9.81;
+
 struct CmlAir {
   double pressure_Pa, viscosity_Pa_s, mean_free_path_m;
+  double altitude_m = 0;  // the altitude the standard air is at
 };
 CmlAir cml_air(const CmlRun& run);
 
@@ -126,7 +141,7 @@ struct CmlImport {
 // The hdisim config equivalent to `run` with the geometry `rail`; `abs_in_config` is
 // how the config names the rail file (relative to the config's folder if possible),
 // `output_dir` its [output] dir. Throws GeometryError for what CML runs but hdisim
-// cannot reproduce at all (standard air at another temperature).
+// cannot reproduce at all (standard air where cml_air throws).
 CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::string& abs_in_config,
                         const std::string& output_dir = "out");
 
