@@ -1,5 +1,6 @@
-// Validation: CML's femto sample, imported, flies (129 x 129 grid). No CML Air output
-// for this run is available, so the targets are hdisim's own grid study of the sample
+// Validation: CML's femto sample, imported, flies (129 x 129 grid). CML Air's own
+// answers (at 257^2 and 513^2) are compared in cml_sample_agreement_test.cpp; here the
+// targets are hdisim's own grid study of the sample without the intermolecular force
 // (docs/validation.md: fh 9.623 nm, pitch 46.18 urad at 129^2), with room for the
 // steady solver's development; the intermolecular force (use_imf = 1, CML's A and B)
 // must pull the slider closer; and at 1000 rpm with CML's Greenwood-Williamson contact
