@@ -348,7 +348,7 @@ TEST(CmlRun, MalformedFilesNameFileLineAndField) {
 
 // CML's standard air (mult.f90, setAlt), checked against values that do not come from
 // its formulas: at 25 C and sea level the figures the project used before it had them
-// (PHYSICS.md: 68.63 nm, 1.8372e-5 Pa s), at 1000 m the U.S. Standard Atmosphere 1976
+// (68.63 nm, 1.8372e-5 Pa s, from the literature), at 1000 m the U.S. Standard Atmosphere 1976
 // pressure (89 874.6 Pa), and the kinetic-theory scaling lambda ~ T / p.
 TEST(CmlRun, StandardAirFollowsCmlsFormulas) {
   std::string text = test::replace_line(test::read_file(features_run()), 82, "  1                  1         1");
