@@ -1,5 +1,6 @@
-// Validation: CML's femto sample, imported, flies (129 x 129 grid). No CML Air output
-// for this run is available, so the targets are hdisim's own grid study of the sample
+// Validation: CML's femto sample, imported, flies (129 x 129 grid). CML Air's own
+// answers (at 257^2 and 513^2) are compared in cml_sample_agreement_test.cpp; here the
+// targets are hdisim's own grid study of the sample without the intermolecular force
 // (docs/validation.md: fh 9.623 nm, pitch 46.18 urad at 129^2), with room for the
 // steady solver's development; the intermolecular force (use_imf = 1, CML's A and B)
 // must pull the slider closer; and at 1000 rpm with CML's Greenwood-Williamson contact
@@ -65,7 +66,7 @@ TEST(CmlSample, GreenwoodWilliamsonContactAt1000RpmConverges) {
               r.attitude.fh_m * 1e9, r.bearing.fh_min_m * 1e9, surface.contact.fz_N, surface.adhesion.fz_N);
   // In contact, but carried mostly by the air: the asperities within a few sigma (0.5 nm).
   EXPECT_GT(surface.contact.fz_N, 1e-3);
-  EXPECT_LT(surface.contact.fz_N, 0.5 * 3.7e-3 * 9.80665);
+  EXPECT_LT(surface.contact.fz_N, 0.5 * 3.7e-3 * 9.81);
   EXPECT_LT(r.bearing.fh_min_m, 2e-9);
   EXPECT_GT(r.bearing.fh_min_m, 0.0);
 }
