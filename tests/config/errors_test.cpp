@@ -7,8 +7,8 @@ using config_test::failure;
 
 namespace {
 const std::string kSections =
-    "adhesion, air, attitude, contact, disk, disk_profile, dynamics, friction, grid, output, plugins, shear, slider, slip, solver, "
-    "steady, suspension";
+    "adhesion, air, attitude, contact, disk, disk_profile, dynamics, friction, grid, modes, output, plugins, shear, "
+    "slider, slip, solver, steady, suspension";
 }
 
 TEST(ConfigErrors, UnknownSection) {

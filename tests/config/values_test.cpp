@@ -40,7 +40,7 @@ TEST(ConfigValues, UnknownSectionNameThrowsOutOfRange) {
   } catch (const std::out_of_range& e) {
     EXPECT_EQ(std::string(e.what()),
               "config has no section [airr]; did you mean [air]? framework sections: air, slider, disk, grid, "
-              "solver, shear, attitude, steady, dynamics, output");
+              "solver, shear, attitude, steady, dynamics, modes, output");
   }
 }
 

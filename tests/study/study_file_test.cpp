@@ -214,7 +214,7 @@ TEST(StudyFile, CaseConfigErrorsAreTheCheckersMessagesAtTheStudyLine) {
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nxx\"\nvalues = [65, 97]\n", true),
             "s.toml:5:11: error: [grid] unknown key 'nxx'; did you mean 'nx'? valid keys: feature_ratio, "
             "growth_ratio, max_spacing_ratio, nx, ny, refine_features, refine_x_factor, refine_x_m, refine_y_factor, "
-            "refine_y_m");
+            "refine_y_m, squeeze_frequency_Hz");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nx\"\nvalues = [65,\n  2]\n", true),
             "s.toml:6:3: error: [grid] nx: expected a value >= 5, got 2");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nx\"\nvalues = [65]\n"
