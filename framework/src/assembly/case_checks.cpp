@@ -130,19 +130,29 @@ void check_bearing(const RunConfig& config) {
   const Input rpm = input(config, disk, "disk", "rpm", 1), radius = input(config, disk, "disk", "radius_m", 1);
   check_product(config, "the disk speed U = 2 pi radius rpm / 60", 2 * M_PI / 60, {rpm, radius}, kMaxDiskSpeed_m_s,
                 " m/s", "the speed of sound; disks run below 100 m/s");
-  check_product(config, "the bearing number 6 mu U L / (p_a fh^2)", 6 * 2 * M_PI / 60,
-                {input(config, air, "air", "viscosity_Pa_s", 1), rpm, radius,
-                 input(config, slider, "slider", "length_m", 1), input(config, air, "air", "pressure_Pa", -1),
-                 input(config, attitude, "attitude", "fh_m", -2)},
-                kMaxBearingNumber, "", "air bearings stay below 1e9");
-  check_product(config, "the Knudsen number lambda / fh", 1.0,
-                {input(config, air, "air", "mean_free_path_m", 1), input(config, attitude, "attitude", "fh_m", -1)},
-                kMaxKnudsenNumber, "", "a slider touching the disk stays below 1e3");
-  // The Reynolds equation is a thin-film theory: every spacing of the ABS plane
-  // (pitch and roll are bounded by their declarations) well below the length.
+  // The spacing scale of these numbers: the largest spacing of the ABS plane. fh (at
+  // the trailing-edge centre) may be zero or negative for a slider in contact whose
+  // trailing edge is recessed; the plane must be above the disk somewhere.
   const Attitude a = Attitude::from(config.section("attitude"));
   const SliderSpec s = SliderSpec::from(config.section("slider"));
-  const double h_max = a.fh_m + std::abs(a.pitch_rad) * s.length_m + std::abs(a.roll_rad) * 0.5 * s.width_m;
+  const double h_max = std::max(a.fh_m, a.fh_m + a.pitch_rad * s.length_m) + std::abs(a.roll_rad) * 0.5 * s.width_m;
+  if (!(h_max > 0))
+    fail_at(config, "attitude.fh_m",
+            "[attitude] fh_m: expected an attitude whose ABS plane lies above the disk somewhere, got fh_m = " +
+                num(a.fh_m) + " m with pitch " + num(a.pitch_rad) + " rad and roll " + num(a.roll_rad) +
+                " rad: the plane is at or below the disk everywhere (raise fh_m or pitch_rad)");
+  Input spacing = input(config, attitude, "attitude", "fh_m", -2);
+  spacing.value = h_max;
+  check_product(config, "the bearing number 6 mu U L / (p_a h^2), h the ABS plane's largest spacing", 6 * 2 * M_PI / 60,
+                {input(config, air, "air", "viscosity_Pa_s", 1), rpm, radius,
+                 input(config, slider, "slider", "length_m", 1), input(config, air, "air", "pressure_Pa", -1), spacing},
+                kMaxBearingNumber, "", "air bearings stay below 1e9");
+  spacing.power = -1;
+  check_product(config, "the Knudsen number lambda / h, h the ABS plane's largest spacing", 1.0,
+                {input(config, air, "air", "mean_free_path_m", 1), spacing}, kMaxKnudsenNumber, "",
+                "a slider touching the disk stays below 1e3");
+  // The Reynolds equation is a thin-film theory: every spacing of the ABS plane
+  // (pitch and roll are bounded by their declarations) well below the length.
   if (!(h_max <= kMaxSpacingOverLength * s.length_m))
     fail_at(config, "attitude.fh_m",
             "[attitude] fh_m: expected a spacing for which the largest spacing of the ABS plane is at most " +

@@ -20,9 +20,10 @@ ParamList ModesOptions::params() {
            "State to linearise about: steady (the steady flying attitude) or attitude (the [attitude] values, "
            "which need not be an equilibrium).")
       .choices({"steady", "attitude"});
-  p.real("tolerance", 1e-6, "1",
+  p.real("tolerance", 1e-4, "1",
          "Relative residual, in the full perturbed Reynolds equations, to which the film's reduced model "
-         "holds over the band and at every mode found.")
+         "holds over the band and at every mode found (1e-4 holds the film coefficients to about 1e-6 and "
+         "the modes to 1e-8, docs/physics/modes.md).")
       .positive()
       .max(1e-2);
   p.real("min_participation", 0.1, "1",

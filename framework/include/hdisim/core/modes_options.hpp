@@ -14,7 +14,7 @@ struct ModesOptions {
   int points = 100;                       // film coefficients: log-spaced frequencies
   std::array<bool, 6> dofs{true, true, true, true, true, true};  // SixDof order: z, pitch, roll, x, y, yaw
   std::string at = "steady";              // "steady" or "attitude" ([attitude])
-  double tolerance = 1e-6;                // the film's reduced model: relative residual
+  double tolerance = 1e-4;                // the film's reduced model: relative residual
   double min_participation = 0.1;         // modes below it are the film's own, not the slider's
   double max_damping_ratio = 0.3;         // more damped roots are relaxation, not oscillation
 
