@@ -125,6 +125,15 @@ TEST(Reliability, PhysicallyAbsurdValuesAreRefusedNamingTheInput) {
   expect_refused(f, f.string() + ":2:15: error: [air] pressure_Pa: expected a value for which the bearing number 6 mu "
                                  "U L / (p_a fh^2) is at most 1e+10 (air bearings stay below 1e9; 101325 Pa gives "
                                  "8.72e+05), got 1e-300 Pa, which gives 8.835e+310");
+  // A slider in contact whose recessed trailing edge puts the ABS plane's fh below
+  // zero is valid; a plane below the disk everywhere is not (and no NaN is printed).
+  EXPECT_EQ(run({"check", write_file("contact.toml", "[attitude]\nfh_m = -1.6e-9\npitch_rad = 1.1e-4\n").string()})
+                .exit_code,
+            0);
+  f = write_file("below.toml", "[attitude]\nfh_m = -1e-8\npitch_rad = 0.0\n");
+  expect_refused(f, f.string() + ":2:8: error: [attitude] fh_m: expected an attitude whose ABS plane lies above the "
+                                 "disk somewhere, got fh_m = -1e-08 m with pitch 0 rad and roll 0 rad: the plane is at "
+                                 "or below the disk everywhere (raise fh_m or pitch_rad)");
   f = write_file("fh.toml", "[attitude]\nfh_m = 1e-3\n");
   expect_refused(f, f.string() + ":2:8: error: [attitude] fh_m: expected a spacing for which the largest spacing of "
                                  "the ABS plane is at most 0.1 x the slider length 0.00085 m (the Reynolds equation is "

@@ -48,6 +48,7 @@ TEST(GridBuilder, UniformWhenRefinementIsOff) {
 
 TEST(GridBuilder, ClustersAtFeaturesWithBoundedStretching) {
   GridSpec spec;
+  spec.align_features = false;  // the stretching alone (alignment: FeatureLinesLieMidwayBetweenNodes)
   spec.nx = 257;
   spec.ny = 129;
   spec.feature_ratio = 4.0;
@@ -91,6 +92,7 @@ TEST(GridBuilder, UserBandsAreRefinedByTheirFactor) {
 
 TEST(GridBuilder, SpacingCapLimitsCoarseningFarFromFewFeatures) {
   GridSpec spec;
+  spec.align_features = false;  // the stretching alone (alignment: FeatureLinesLieMidwayBetweenNodes)
   spec.nx = 257;
   spec.ny = 9;
   spec.max_spacing_ratio = 1.5;
@@ -114,6 +116,7 @@ TEST(GridBuilder, TooManyFeaturesCoarsenAllAlikeButKeepTheCount) {
   std::vector<double> fx;
   for (int k = 1; k < 100; ++k) fx.push_back(1e-5 * k);
   GridSpec spec;
+  spec.align_features = false;  // the stretching alone (alignment: FeatureLinesLieMidwayBetweenNodes)
   spec.nx = 65;
   spec.ny = 9;
   const Grid g = build_grid(Lines(fx, {}), spec);
@@ -124,6 +127,7 @@ TEST(GridBuilder, TooManyFeaturesCoarsenAllAlikeButKeepTheCount) {
 TEST(GridBuilder, CmlRailGridIsFinerAtItsRailEdges) {
   const CmlRailGeometry geo(read_cml_rail(test::cml_data() / "features" / "Rail.dat"));
   GridSpec spec;  // 257 x 257, features on
+  spec.align_features = false;  // the stretching alone (alignment: FeatureLinesLieMidwayBetweenNodes)
   spec.nx = 129;
   spec.ny = 129;
   const Grid g = build_grid(geo, spec);
@@ -167,6 +171,51 @@ TEST(GridSpec, ParamsAndFromCheckBandLengths) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "[grid] refine_x_m band 1 is [0.0002, 0.0001]; expected lo < hi");
   }
+}
+
+}  // namespace
+}  // namespace hdisim
+
+namespace hdisim {
+namespace {
+
+// The system shall put every feature line midway between two nodes (so that no
+// control volume straddles a step), moving nodes by at most half a cell and keeping
+// the grid monotone, and leave a feature that shares a cell with another alone.
+TEST(GridBuilder, FeatureLinesLieMidwayBetweenNodes) {
+  GridSpec spec;
+  spec.nx = 129;
+  spec.ny = 65;
+  const std::vector<double> fx = {0.1234e-3, 0.5e-3, 0.83e-3}, fy = {-0.2e-3, 0.0501e-3};
+  const Grid g = build_grid(Lines(fx, fy), spec);
+  spec.align_features = false;
+  const Grid plain = build_grid(Lines(fx, fy), spec);
+  expect_valid(g.x_m, 129, 0.0, 1e-3);
+  expect_valid(g.y_m, 65, -0.4e-3, 0.4e-3);
+  auto check = [](const std::vector<double>& x, const std::vector<double>& ref, const std::vector<double>& f) {
+    for (double v : f) {
+      const std::size_t i = std::size_t(std::upper_bound(x.begin(), x.end(), v) - x.begin()) - 1;
+      EXPECT_NEAR(0.5 * (x[i] + x[i + 1]), v, 1e-15) << v;
+    }
+    double worst = 0;
+    for (std::size_t k = 1; k < x.size(); ++k) {
+      const double h = ref[k] - ref[k - 1];
+      worst = std::max(worst, std::fabs(x[k] - ref[k]) / h);
+      EXPECT_GT(x[k] - x[k - 1], h / 3);
+    }
+    EXPECT_LE(worst, 0.5 + 1e-9);  // at most half a cell
+    // The stretching's growth bound 1.2, loosened by the shift spread over the cells
+    // between features.
+    EXPECT_LE(max_neighbour_ratio(x), 1.2 * 1.1);
+  };
+  check(g.x_m, plain.x_m, fx);
+  check(g.y_m, plain.y_m, fy);
+  // Two features in one cell: the second is left where it is.
+  const std::vector<double> x = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
+  const auto a = align_to_features(x, {2.3, 2.6});
+  EXPECT_DOUBLE_EQ(0.5 * (a[2] + a[3]), 2.3);
+  EXPECT_DOUBLE_EQ(a[0], 0.0);
+  EXPECT_DOUBLE_EQ(a[5], 5.0);
 }
 
 }  // namespace

@@ -130,9 +130,9 @@ void check_bearing(const RunConfig& config) {
   const Input rpm = input(config, disk, "disk", "rpm", 1), radius = input(config, disk, "disk", "radius_m", 1);
   check_product(config, "the disk speed U = 2 pi radius rpm / 60", 2 * M_PI / 60, {rpm, radius}, kMaxDiskSpeed_m_s,
                 " m/s", "the speed of sound; disks run below 100 m/s");
-  // The spacing scale of these numbers: the largest spacing of the ABS plane. fh (at
-  // the trailing-edge centre) may be zero or negative for a slider in contact whose
-  // trailing edge is recessed; the plane must be above the disk somewhere.
+  // The spacing scale of these numbers: fh, or where fh (at the trailing-edge centre)
+  // is zero or negative, as for a slider in contact whose trailing edge is recessed,
+  // the ABS plane's largest spacing; the plane must be above the disk somewhere.
   const Attitude a = Attitude::from(config.section("attitude"));
   const SliderSpec s = SliderSpec::from(config.section("slider"));
   const double h_max = std::max(a.fh_m, a.fh_m + a.pitch_rad * s.length_m) + std::abs(a.roll_rad) * 0.5 * s.width_m;
@@ -142,13 +142,15 @@ void check_bearing(const RunConfig& config) {
                 num(a.fh_m) + " m with pitch " + num(a.pitch_rad) + " rad and roll " + num(a.roll_rad) +
                 " rad: the plane is at or below the disk everywhere (raise fh_m or pitch_rad)");
   Input spacing = input(config, attitude, "attitude", "fh_m", -2);
-  spacing.value = h_max;
-  check_product(config, "the bearing number 6 mu U L / (p_a h^2), h the ABS plane's largest spacing", 6 * 2 * M_PI / 60,
+  const bool plane = !(a.fh_m > 0);
+  if (plane) spacing.value = h_max;
+  const std::string h = plane ? "h" : "fh", where = plane ? " (h: the ABS plane's largest spacing, fh_m <= 0)" : "";
+  check_product(config, "the bearing number 6 mu U L / (p_a " + h + "^2)" + where, 6 * 2 * M_PI / 60,
                 {input(config, air, "air", "viscosity_Pa_s", 1), rpm, radius,
                  input(config, slider, "slider", "length_m", 1), input(config, air, "air", "pressure_Pa", -1), spacing},
                 kMaxBearingNumber, "", "air bearings stay below 1e9");
   spacing.power = -1;
-  check_product(config, "the Knudsen number lambda / h, h the ABS plane's largest spacing", 1.0,
+  check_product(config, "the Knudsen number lambda / " + h + where, 1.0,
                 {input(config, air, "air", "mean_free_path_m", 1), spacing}, kMaxKnudsenNumber, "",
                 "a slider touching the disk stays below 1e3");
   // The Reynolds equation is a thin-film theory: every spacing of the ABS plane

@@ -31,6 +31,10 @@ ParamList GridSpec::params() {
   p.reals("refine_y_factor", std::vector<double>{}, "1",
           "Node density in each refine_y_m band relative to the uniform grid, one per band.")
       .min(1.0);
+  p.boolean("align_features", true,
+            "Move the nodes near each feature line (rail edges, steps) so that the line lies midway between "
+            "two nodes: no control volume then straddles a step, and the contact, adhesion and shear that "
+            "act per node see one depth in each (docs/geometry.md).");
   p.real("squeeze_frequency_Hz", 1e6, "Hz",
          "run and modes: nodes are clustered at the slider's outer edges so that the squeeze film's edge "
          "layer at this frequency, h sqrt(p_a / (12 mu 2 pi f)) with h the edge's spacing at [attitude], gets "
@@ -88,6 +92,7 @@ GridSpec GridSpec::read(const Params& p) {
   s.refine_x_factor = p.reals("refine_x_factor");
   s.refine_y_m = p.reals("refine_y_m");
   s.refine_y_factor = p.reals("refine_y_factor");
+  s.align_features = p.boolean("align_features");
   s.squeeze_frequency_Hz = p.real("squeeze_frequency_Hz");
   return s;
 }
@@ -258,6 +263,42 @@ std::vector<double> stretched(double lo, double hi, std::size_t n, const std::ve
 
 }  // namespace
 
+std::vector<double> align_to_features(std::vector<double> x, const std::vector<double>& features) {
+  const std::size_t n = x.size();
+  if (n < 4) return x;
+  // Anchors: both nodes of the cell a feature falls in move by the same delta, which
+  // puts the feature at their midpoint; a cell sharing a node with one already
+  // anchored keeps its nodes (two features a cell apart cannot both be centred).
+  std::vector<double> delta(n, 0.0);
+  std::vector<bool> anchored(n, false);
+  anchored[0] = anchored[n - 1] = true;  // the ends stay
+  std::vector<double> f(features.begin(), features.end());
+  std::sort(f.begin(), f.end());
+  for (double v : f) {
+    const auto it = std::upper_bound(x.begin(), x.end(), v);
+    if (it == x.begin() || it == x.end()) continue;
+    const std::size_t i = std::size_t(it - x.begin()) - 1;
+    if (i == 0 || i + 1 >= n - 1 || anchored[i] || anchored[i + 1]) continue;
+    delta[i] = delta[i + 1] = v - 0.5 * (x[i] + x[i + 1]);
+    anchored[i] = anchored[i + 1] = true;
+  }
+  // Between anchors the shift varies linearly with the node index.
+  std::vector<double> out = x;
+  std::size_t a = 0;
+  for (std::size_t b = 1; b < n; ++b) {
+    if (!anchored[b]) continue;
+    for (std::size_t k = a + 1; k < b; ++k) out[k] = x[k] + delta[a] + (delta[b] - delta[a]) * double(k - a) / double(b - a);
+    out[b] = x[b] + delta[b];
+    a = b;
+  }
+  // A shift can only squeeze a cell by the half cells it moves: refuse any alignment
+  // that would shrink a cell below a third of its size (it never happens with cells
+  // of comparable size either side of a feature, as the stretching gives).
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(out[k] - out[k - 1] > (x[k] - x[k - 1]) / 3)) return x;
+  return out;
+}
+
 EdgeLayers squeeze_edge_layers(const RecessMap& geometry, const AirProperties& air, const Attitude& a, double f_Hz) {
   EdgeLayers e;
   if (!(f_Hz > 0)) return e;
@@ -298,6 +339,10 @@ Grid build_grid(const RecessMap& geometry, const GridSpec& spec, const EdgeLayer
                     spec.growth_ratio, spec.max_spacing_ratio, edges.leading_m, edges.trailing_m);
   g.y_m = stretched(-0.5 * B, 0.5 * B, spec.ny, fy, spec.feature_ratio, spec.refine_y_m, spec.refine_y_factor,
                     spec.growth_ratio, spec.max_spacing_ratio, edges.inner_m, edges.outer_m);
+  if (spec.align_features) {
+    g.x_m = align_to_features(std::move(g.x_m), fx);
+    g.y_m = align_to_features(std::move(g.y_m), fy);
+  }
   g.compute_areas();
   return g;
 }

@@ -33,6 +33,7 @@ struct GridSpec {
   std::vector<double> refine_x_factor;  // one density factor per x band
   std::vector<double> refine_y_m;
   std::vector<double> refine_y_factor;
+  bool align_features = true;      // feature lines midway between nodes (no control volume straddles a step)
   // Dynamic commands (run, modes): cluster nodes at the outer edges to resolve the
   // squeeze film's edge layer at this frequency (0: none). See squeeze_edge_layers.
   double squeeze_frequency_Hz = 1e6;
@@ -69,6 +70,10 @@ EdgeLayers squeeze_edge_layers(const RecessMap& geometry, const AirProperties& a
 // Throws std::invalid_argument for a spec with a problem() on this geometry. `edges`:
 // refinement at the outer edges on top of the spec's (dynamic commands).
 Grid build_grid(const RecessMap& geometry, const GridSpec& spec, const EdgeLayers& edges = {});
+
+// The nodes moved (smoothly, by at most half a cell) so that each feature lies midway
+// between two nodes; unchanged where two features share a cell. Exposed for tests.
+std::vector<double> align_to_features(std::vector<double> x, const std::vector<double>& features);
 
 // One direction of the grid: n nodes from lo to hi (both included). `features` are
 // lines refined to (hi - lo)/(n - 1)/feature_ratio; `bands` are [lo, hi] pairs with
