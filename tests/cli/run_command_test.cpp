@@ -292,18 +292,19 @@ TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
   const fs::path dir = fresh("steadycontact");
   const auto r = run({"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "-o", (dir / "out").string(),
                       "--set", "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.t_end_s=2e-6", "--set",
-                      "dynamics.start_fh_offset_m=0", "--set", "output.plots=false", "--set", "dynamics.progress=false"});
+                      "dynamics.dt_s=1e-7", "--set", "dynamics.start_fh_offset_m=0", "--set", "output.plots=false",
+                      "--set", "dynamics.progress=false"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = hdisim::io::read_json(dir / "out" / "summary.json");
   EXPECT_TRUE(s["completed"].get<bool>());
-  // It starts where the steady solution is (0.72 nm at 129^2, in contact) and stays near it.
+  // It starts where the steady solution is (0.57 nm at 129^2, in contact) and stays near it.
   const auto& fh = s["signals"]["fh_min_m"];
-  EXPECT_NEAR(fh["mean"].get<double>(), 0.72e-9, 0.1e-9);
+  EXPECT_NEAR(fh["mean"].get<double>(), 0.57e-9, 0.1e-9);
   EXPECT_GT(s["signals"]["contact_N"]["mean"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
 
-// The seed configuration flying at its steady spacing in contact (0.72 nm at 129^2):
+// The seed configuration flying at its steady spacing in contact (0.57 nm at 129^2):
 // a finished run at a step that is no restart point, continued with a later t_end_s,
 // repeats the uninterrupted run. (Resuming solved a film at rest from ambient pressure
 // first, which does not converge in contact: residual 29 at 129^2.)
@@ -311,7 +312,8 @@ TEST(RunCommand, ResumesPastTheEndOfAFinishedRunInContact) {
   const fs::path dir = fresh("contactresume");
   const std::vector<std::string> args{"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "--set",
                                       "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.start_fh_offset_m=0",
-                                      "--set", "output.plots=false", "--set", "dynamics.progress=false"};
+                                      "--set", "dynamics.dt_s=1e-7", "--set", "output.plots=false", "--set",
+                                      "dynamics.progress=false"};
   auto with = [&](const std::string& t_end, const fs::path& out, bool resume) {
     auto a = args;
     a.insert(a.end(), {"--set", "dynamics.t_end_s=" + t_end, "-o", out.string()});
@@ -333,7 +335,7 @@ TEST(RunCommand, ResumesPastTheEndOfAFinishedRunInContact) {
   const auto& contact = whole.column("contact_N");
   EXPECT_GT(*std::min_element(contact.begin(), contact.end()), 0.0);
   EXPECT_NEAR(hdisim::io::read_json(dir / "whole" / "summary.json")["signals"]["fh_min_m"]["mean"].get<double>(),
-              0.72e-9, 0.1e-9);
+              0.57e-9, 0.1e-9);
   // The bounds of a resume from a restart point (expect_same_history); measured
   // 2.8e-16 m in z, 7.1e-13 rad in pitch, 1.1e-17 m in fh_min, 1.6e-11 N of contact.
   EXPECT_LT(worst_difference(split, whole, "z_m"), 1e-14);

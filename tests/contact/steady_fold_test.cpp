@@ -17,8 +17,14 @@
 
 namespace {
 
+// The seed configuration on the grid these cases were found on (the bands before the
+// trailing pad's were refined for convergence, nodes not aligned with the features):
+// the diagnoses are what is tested, on states known to need them.
 hdisim::SteadyResult femto_steady(std::vector<std::string> overrides) {
   static hdisim::PluginRegistry registry = hdisim::PluginRegistry::with_defaults();
+  overrides.insert(overrides.begin(), {"grid.align_features=false",
+                                       "grid.refine_x_m=[0.72e-3, 0.81e-3, 0.81e-3, 0.835e-3, 0.835e-3, 0.85e-3]",
+                                       "grid.refine_x_factor=[3.0, 8.0, 3.0]", "grid.refine_y_factor=[2.0]"});
   const auto config =
       hdisim::load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides, registry);
   auto c = hdisim::make_case(config, registry);

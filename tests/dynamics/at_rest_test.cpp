@@ -1,10 +1,10 @@
 // Started from the steady flying attitude over a flat disk with no friction, the
 // slider stays where it is: the time stepper, the squeeze term and the suspension's
 // reference state agree with the steady solver. With a little numerical damping
-// (gamma = 0.6): on this coarse grid the film's heave damping is negative at the
-// first air-bearing mode (~375 kHz; positive from 81^2 on, docs/physics/dynamics.md,
-// "Stability of the air-bearing modes"), so with average acceleration that mode
-// grows out of round-off, which is a property of the discrete film, not a drift.
+// (Newmark gamma = 0.6 and the backward-Euler film): on this coarse grid the film's
+// heave damping is negative at an air-bearing mode (hdisim modes finds it growing,
+// docs/physics/modes.md), so without numerical damping that mode grows out of
+// round-off, which is a property of the discrete film, not a drift.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -25,6 +25,7 @@ abs = ")") + HDISIM_SOURCE_DIR + R"(/configs/abs/femto_mtp_100um.toml"
 nx = )" + std::to_string(n) + "\nny = " + std::to_string(n) + R"(
 refine_x_m = [0.72e-3, 0.85e-3]
 refine_x_factor = [3.0]
+align_features = false   # the grid these bounds were measured on (they are about the stepper, not the grid)
 [attitude]
 fh_m = 15e-9
 pitch_rad = 1.8e-4
@@ -46,6 +47,7 @@ radius_m = 0.0229
 [dynamics]
 dt_s = 1e-7
 integrator = "newmark"
+film_scheme = "backward_euler"   # its damping too: the discrete film of this grid grows a mode otherwise
 newmark_gamma = 0.6
 newmark_beta = 0.3025
 )";
