@@ -177,3 +177,72 @@ TEST(Modes, AgreeWithTheFreeResponseOfARun) {
 
 }  // namespace
 }  // namespace hdisim
+
+namespace hdisim {
+namespace {
+
+// A plane slider (flat ABS, 20 nm, 100 urad, no rails): its leading edge is at 105 nm,
+// where the squeeze film's edge layer at 1 MHz is 0.9 um, a seventh of a 65^2 cell.
+std::string plane(int n, double squeeze_Hz) {
+  char toml[1024];
+  std::snprintf(toml, sizeof toml, R"(
+[grid]
+nx = %d
+ny = %d
+squeeze_frequency_Hz = %g
+[disk]
+rpm = 10000.0
+radius_m = 0.0229
+[attitude]
+fh_m = 20e-9
+pitch_rad = 1.0e-4
+[slip]
+model = "fk_wu_bogy"
+[suspension]
+model = "linear"
+[modes]
+at = "attitude"
+dofs = "z,pitch,roll"
+[output]
+plots = false
+)",
+                n, n, squeeze_Hz);
+  return toml;
+}
+
+struct PlaneModes {
+  PluginRegistry registry = builtin_registry();
+  RunConfig config;
+  SliderCase c;
+  ModesRun r;
+  explicit PlaneModes(const std::string& toml)
+      : config(load_config_text(toml, "test", {}, registry)),
+        c(make_case(config, registry, CaseUse::dynamic)),
+        r(run_modes(c, config)) {}
+  const Mode& mode(const std::string& name) const {
+    for (const Mode& m : r.analysis.modes)
+      if (m.name == name) return m;
+    throw std::runtime_error("no mode " + name);
+  }
+};
+
+// The system shall resolve the squeeze film's edge layers by clustering the dynamic
+// grid at the outer edges: with it, a 65^2 grid's modes are within 1 % of 129^2's in
+// frequency and 5 % in damping; without it, the roll's damping (carried by the edge
+// layers at the sides) is half what it should be (docs/physics/modes.md).
+TEST(Modes, EdgeLayerClusteringResolvesTheAirBearingModesDamping) {
+  const PlaneModes fine(plane(129, 1e6)), coarse(plane(65, 1e6)), bare(plane(65, 0));
+  for (const char* name : {"first pitch", "roll", "second pitch"}) {
+    const Mode &f = fine.mode(name), &c = coarse.mode(name), &b = bare.mode(name);
+    std::printf("%s: 129^2 %.5g kHz zeta %.4g; 65^2 clustered %.5g kHz zeta %.4g; 65^2 not %.5g kHz zeta %.4g\n", name,
+                f.frequency_Hz * 1e-3, f.damping_ratio, c.frequency_Hz * 1e-3, c.damping_ratio, b.frequency_Hz * 1e-3,
+                b.damping_ratio);
+    EXPECT_NEAR(c.frequency_Hz / f.frequency_Hz, 1.0, 0.01) << name;
+  }
+  EXPECT_NEAR(coarse.mode("first pitch").damping_ratio / fine.mode("first pitch").damping_ratio, 1.0, 0.05);
+  EXPECT_NEAR(coarse.mode("roll").damping_ratio / fine.mode("roll").damping_ratio, 1.0, 0.05);
+  EXPECT_LT(bare.mode("roll").damping_ratio / fine.mode("roll").damping_ratio, 0.6);
+}
+
+}  // namespace
+}  // namespace hdisim
