@@ -15,15 +15,12 @@
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/modes/modes_run.hpp"
 #include "hdisim/signal/damped_modes.hpp"
+#include "../dynamics/dynamics_test_support.hpp"
 
 namespace hdisim {
 namespace {
 
-PluginRegistry builtin_registry() {
-  PluginRegistry r;
-  r.scan(HDISIM_PLUGIN_DIR);
-  return r;
-}
+using test::builtin_registry;
 
 struct Analysis {
   PluginRegistry registry = builtin_registry();
@@ -180,6 +177,8 @@ TEST(Modes, AgreeWithTheFreeResponseOfARun) {
 
 namespace hdisim {
 namespace {
+
+using test::builtin_registry;
 
 // A plane slider (flat ABS, 20 nm, 100 urad, no rails): its leading edge is at 105 nm,
 // where the squeeze film's edge layer at 1 MHz is 0.9 um, a seventh of a 65^2 cell.

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include <Eigen/Eigenvalues>
@@ -23,17 +22,20 @@ struct Dofs {
   int n() const { return int(idx.size()); }
 };
 
-MatrixXd restrict(const Matrix6d& A, const Dofs& d) {
-  MatrixXd r(d.n(), d.n());
+// The kept DOFs' block of a 6 x 6 matrix.
+template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> restrict(const Eigen::Matrix<Scalar, 6, 6>& A, const Dofs& d) {
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> r(d.n(), d.n());
   for (int i = 0; i < d.n(); ++i)
     for (int j = 0; j < d.n(); ++j) r(i, j) = A(d.idx[std::size_t(i)], d.idx[std::size_t(j)]);
   return r;
 }
-MatrixXcd restrict(const Matrix6cd& A, const Dofs& d) {
-  MatrixXcd r(d.n(), d.n());
-  for (int i = 0; i < d.n(); ++i)
-    for (int j = 0; j < d.n(); ++j) r(i, j) = A(d.idx[std::size_t(i)], d.idx[std::size_t(j)]);
-  return r;
+
+// M^-1/2 on the kept DOFs.
+Eigen::VectorXd inverse_sqrt_mass(const LinearSliderModel& m, const Dofs& d) {
+  Eigen::VectorXd sq(d.n());
+  for (int i = 0; i < d.n(); ++i) sq[i] = 1.0 / std::sqrt(m.mass[std::size_t(d.idx[std::size_t(i)])]);
+  return sq;
 }
 
 // The roots of the first-order system [q, v, x]: q' = v, M v' = -K q - C v + F_film,
@@ -76,20 +78,19 @@ Eigen::VectorXcd roots(const LinearSliderModel& m, const Dofs& d, const LinearTe
   for (bool changed = true; changed;) {
     changed = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-      const double c = A.col(i).cwiseAbs().sum() - std::fabs(A(i, i)), r = A.row(i).cwiseAbs().sum() - std::fabs(A(i, i));
-      if (!(c > 0) || !(r > 0)) continue;
-      double f = 1;
-      const double g = r / 2;
-      double cc = c;
-      while (cc < g) {
+      const double col = A.col(i).cwiseAbs().sum() - std::fabs(A(i, i));
+      const double row = A.row(i).cwiseAbs().sum() - std::fabs(A(i, i));
+      if (!(col > 0) || !(row > 0)) continue;
+      double f = 1, cc = col;
+      while (cc < row / 2) {
         f *= 2;
         cc *= 4;
       }
-      while (cc >= 2 * r) {
+      while (cc >= 2 * row) {
         f /= 2;
         cc /= 4;
       }
-      if ((c * f + r / f) < 0.95 * (c + r)) {
+      if ((col * f + row / f) < 0.95 * (col + row)) {
         A.row(i) /= f;
         A.col(i) *= f;
         changed = true;
@@ -104,9 +105,14 @@ Eigen::VectorXcd roots(const LinearSliderModel& m, const Dofs& d, const LinearTe
 MatrixXcd scaled_T(const LinearSliderModel& m, const Dofs& d, const LinearTerm* skip, cd s) {
   Matrix6cd t = m.dynamic_matrix(s);
   if (skip) t -= LinearSliderModel::impedance(*skip, s);
-  Eigen::VectorXd sq(d.n());
-  for (int i = 0; i < d.n(); ++i) sq[i] = 1.0 / std::sqrt(m.mass[std::size_t(d.idx[std::size_t(i)])]);
+  const Eigen::VectorXd sq = inverse_sqrt_mass(m, d);
   return sq.asDiagonal() * restrict(t, d) * sq.asDiagonal();
+}
+
+// The smallest singular value of T~(s) over |s|^2: ~0 at a root.
+double singular(const LinearSliderModel& m, const Dofs& d, const LinearTerm* skip, cd s) {
+  const Eigen::JacobiSVD<MatrixXcd> svd(scaled_T(m, d, skip, s));
+  return svd.singularValues()[d.n() - 1] / std::norm(s);
 }
 
 struct Root {
@@ -118,18 +124,14 @@ struct Root {
 // The null vector of T(s) and the normalised residue 2|s| |M^1/2 q| |M^1/2 w| / |w^H T'(s) q|,
 // in the mass-scaled T~ = M^-1/2 T M^-1/2 (units 1/s^2, the same for every DOF, so
 // that the smallest singular direction is not that of the smallest inertia).
-// `singular`: the smallest singular value of T~ over |s|^2, ~0 at a root.
-Root examine(const LinearSliderModel& m, const Dofs& d, const LinearTerm* skip, cd s, double& singular) {
+Root examine(const LinearSliderModel& m, const Dofs& d, const LinearTerm* skip, cd s) {
   Root r;
   r.s = s;
-  Eigen::VectorXd sq(d.n());
-  for (int i = 0; i < d.n(); ++i) sq[i] = 1.0 / std::sqrt(m.mass[std::size_t(d.idx[std::size_t(i)])]);
   auto scaled = [&](cd z) { return scaled_T(m, d, skip, z); };
   const Eigen::JacobiSVD<MatrixXcd> svd(scaled(s), Eigen::ComputeFullU | Eigen::ComputeFullV);
   const int last = d.n() - 1;
-  singular = svd.singularValues()[last] / std::norm(s);
   const Eigen::VectorXcd v = svd.matrixV().col(last), u = svd.matrixU().col(last);
-  r.q = sq.asDiagonal() * v;  // back to SixDof units
+  r.q = inverse_sqrt_mass(m, d).asDiagonal() * v;  // back to SixDof units
   const double eps = 1e-6;
   const MatrixXcd dT = (scaled(s * (1 + eps)) - scaled(s * (1 - eps))) / (2 * eps * s);
   const double den = std::abs(u.dot(dT * v));  // dot conjugates u; |v| = |u| = 1
@@ -171,19 +173,16 @@ std::vector<Root> slider_roots(const LinearSliderModel& m, const Dofs& d, const 
     const double f_raw = s.imag() / (2 * M_PI);
     if (f_raw < 0.5 * o.f_min_Hz || f_raw > 2 * o.f_max_Hz) continue;
     // Film roots, far from any of T's: not polished.
-    double raw_singular = 0;
-    examine(m, d, skip, s, raw_singular);
-    if (raw_singular > 0.2) continue;
-    if (!polish(m, d, skip, s)) continue;
+    if (singular(m, d, skip, s) > 0.2 || !polish(m, d, skip, s)) continue;
     const double f = s.imag() / (2 * M_PI);
     bool seen = false;
     for (const Root& r : out) seen = seen || std::abs(r.s - s) < 1e-8 * std::abs(s);
     if (seen) continue;
     if (!(s.imag() > 1e-9 * std::abs(s)) || f < o.f_min_Hz || f > o.f_max_Hz) continue;
     if (-s.real() / std::abs(s) > o.max_damping_ratio) continue;
-    double singular = 0;
-    Root r = examine(m, d, skip, s, singular);
-    if (singular < 1e-6 && r.residue >= o.min_participation) out.push_back(std::move(r));
+    if (!(singular(m, d, skip, s) < 1e-6)) continue;
+    Root r = examine(m, d, skip, s);
+    if (r.residue >= o.min_participation) out.push_back(std::move(r));
   }
   std::sort(out.begin(), out.end(), [](const Root& a, const Root& b) { return a.s.imag() < b.s.imag(); });
   return out;
