@@ -292,8 +292,8 @@ TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
   const fs::path dir = fresh("steadycontact");
   const auto r = run({"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "-o", (dir / "out").string(),
                       "--set", "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.t_end_s=2e-6", "--set",
-                      "dynamics.dt_s=1e-7", "--set", "dynamics.start_fh_offset_m=0", "--set", "output.plots=false",
-                      "--set", "dynamics.progress=false"});
+                      "dynamics.dt_s=1e-7", "--set", "dynamics.step_error_tolerance_m=0", "--set",
+                      "dynamics.start_fh_offset_m=0", "--set", "output.plots=false", "--set", "dynamics.progress=false"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = hdisim::io::read_json(dir / "out" / "summary.json");
   EXPECT_TRUE(s["completed"].get<bool>());
