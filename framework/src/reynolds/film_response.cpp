@@ -132,8 +132,10 @@ void FilmResponse::Impl::extend(std::vector<Eigen::VectorXd> add) {
   if (Vs.cols() < r0 + w) {
     const Eigen::Index cap = std::max<Eigen::Index>(2 * Vs.cols(), r0 + w);
     Eigen::MatrixXd grown(n, cap), grown_j(n, cap);
-    grown.leftCols(r0) = V();
-    grown_j.leftCols(r0) = JV();
+    if (r0 > 0) {  // (an empty Vs has no rows yet)
+      grown.leftCols(r0) = V();
+      grown_j.leftCols(r0) = JV();
+    }
     Vs.swap(grown);
     JVs.swap(grown_j);
   }
