@@ -113,10 +113,18 @@ def decibels(psd, factor):
 
 
 def frequency_limit(spectra, fmax_khz):
-    """The upper frequency shown: the option, else 1 MHz or the Nyquist frequency."""
+    """The upper frequency shown: the option, else 1 MHz, widened to keep the minimum
+    spacing's strongest peak in view with a quarter to spare (a trailing pad bouncing
+    above 1 MHz must not fall off the plot), and at most the Nyquist frequency."""
     if fmax_khz:
         return fmax_khz
-    return min(FMAX_DEFAULT_KHZ, float(spectra["f_Hz"].max()) * 1e-3)
+    f_khz = np.asarray(spectra["f_Hz"], dtype=float) * 1e-3
+    limit = FMAX_DEFAULT_KHZ
+    if "fh_min_m2_per_Hz" in spectra and f_khz.size > 1:
+        psd = np.asarray(spectra["fh_min_m2_per_Hz"], dtype=float)[1:]
+        if np.isfinite(psd).all() and psd.max() > 0:
+            limit = max(limit, 100.0 * np.ceil(1.25 * f_khz[1:][np.argmax(psd)] / 100.0))
+    return min(limit, float(f_khz.max()))
 
 
 def history_and_spectrum(axes_row, rows, history, spectra, hist_path, spec_path, fmax_khz, runs_label=None,
@@ -394,11 +402,17 @@ def modes(args):
             if row == 1:
                 ax.set_xlabel("frequency (Hz)")
     ax = fig.add_subplot(grid[2, :])
-    for m in result["modes"]:
+    last_f, stack = None, 0
+    for m in sorted(result["modes"], key=lambda m: m["frequency_Hz"]):
         colour = "tab:grey" if m.get("neutral") else ("tab:blue" if m["stable"] else "tab:red")
         ax.scatter([m["frequency_Hz"]], [m["damping_ratio"]], color=colour, s=30, zorder=3)
-        ax.annotate(m["name"], (m["frequency_Hz"], m["damping_ratio"]), textcoords="offset points", xytext=(4, 4),
-                    fontsize=8)
+        # Names of modes within a factor 2 in frequency (a label spans about that on the log
+        # axis) are stacked, not overprinted.
+        near = last_f is not None and m["frequency_Hz"] < 2.0 * last_f
+        stack = stack + 1 if near else 0
+        last_f = m["frequency_Hz"]
+        ax.annotate(m["name"], (m["frequency_Hz"], m["damping_ratio"]), textcoords="offset points",
+                    xytext=(4, 4 - 11 * stack), fontsize=8)
     ax.axhline(0, color="k", lw=0.8)
     ax.set_xscale("log")
     lo, hi = result["band_Hz"]

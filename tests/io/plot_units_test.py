@@ -88,6 +88,16 @@ class PlotUnits(unittest.TestCase):
         self.assertEqual(dynamics.axes[1].get_xscale(), "linear")
         self.assertEqual(dynamics.axes[10].get_ylabel(), "contact force\n(mN)")
 
+    def test_the_vertical_spectra_keep_the_minimum_spacings_peak_in_view(self):
+        f = self.write_run()
+        for peak_Hz, shown_kHz in ((500e3, 1000.0), (1.16e6, 1500.0), (4.9e6, 5000.0)):
+            spectra = {"f_Hz": f}
+            for name in HISTORY:  # a pad bouncing at peak_Hz: above 1 MHz it must stay on the plot
+                spectra[name + "2_per_Hz"] = 1e-20 / (1 + (f / 8e3) ** 2) + 1e-18 * (np.abs(f - peak_Hz) < 3e3)
+            write_csv(self.path("spectra.csv"), spectra)
+            fig = figure("dynamics", self.path("history.csv"), self.path("spectra.csv"))
+            self.assertAlmostEqual(fig.axes[1].get_xlim()[1], shown_kHz, places=6, msg=f"peak at {peak_Hz} Hz")
+
     def write_field(self, patch):
         x = np.linspace(0, 0.85e-3, 171)           # 5 um spacing
         y = np.linspace(-0.35e-3, 0.35e-3, 141)
