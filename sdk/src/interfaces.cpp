@@ -32,4 +32,6 @@ void SlipModel::shear_factors(std::span<const double> D, std::span<double> couet
   }
 }
 
+KnudsenRange SlipModel::knudsen_range() const { return {}; }
+
 }  // namespace hdisim

@@ -12,7 +12,8 @@ class ChangEtsionBogy final : public hdisim::asperity::AsperityContact<ChangEtsi
  public:
   explicit ChangEtsionBogy(const hdisim::Params& p)
       : AsperityContact(ChangEtsionBogyLaw(hdisim::asperity::surface_from(p), p.real("yield_strength_Pa"),
-                                           p.real("cutoff_separation_sigma"))) {}
+                                           p.real("cutoff_separation_sigma")),
+                        p.real("min_separation_sigma")) {}
 
   static hdisim::ParamList params() {
     hdisim::ParamList p = hdisim::asperity::surface_params(/*plastic=*/true);

@@ -9,7 +9,8 @@ namespace {
 class GreenwoodWilliamson final : public hdisim::asperity::AsperityContact<hdisim::asperity::GreenwoodWilliamsonLaw> {
  public:
   explicit GreenwoodWilliamson(const hdisim::Params& p)
-      : AsperityContact(hdisim::asperity::GreenwoodWilliamsonLaw(hdisim::asperity::surface_from(p))) {}
+      : AsperityContact(hdisim::asperity::GreenwoodWilliamsonLaw(hdisim::asperity::surface_from(p)),
+                        p.real("min_separation_sigma")) {}
   static hdisim::ParamList params() { return hdisim::asperity::surface_params(/*plastic=*/false); }
 };
 

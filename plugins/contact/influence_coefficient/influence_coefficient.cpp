@@ -29,6 +29,9 @@ ModelOptions options(const hdisim::Params& p) {
   o.planning = p.string("fft_planning") == "measure" ? hdisim::ic::FftPlanning::measure
                                                      : hdisim::ic::FftPlanning::estimate;
   o.fft_threads = int(p.integer("fft_threads"));
+  o.hardness_Pa = p.real("hardness_Pa");
+  o.max_pressure_over_hardness = p.real("max_pressure_over_hardness");
+  o.max_approach_over_patch = p.real("max_approach_over_patch");
   return o;
 }
 
@@ -77,6 +80,21 @@ class InfluenceCoefficient final : public InfluenceCoefficientContact {
              "out (0.1-1 s each; transforms 3-7 % faster: worth it only for many solves on few patches)")
         .choices({"measure", "estimate"});
     p.integer("fft_threads", 1, "Threads for each FFT (FFTW's own; docs/performance.md, \"Contact\")").range(1, 64);
+    p.real("hardness_Pa", 10e9, "Pa",
+           "Indentation hardness of the softer surface: an elastic contact pressure above it is a warning (the "
+           "surfaces would yield, which this model does not have). 10 GPa lies between a glass substrate (about "
+           "6 GPa) and a DLC overcoat (about 20 GPa, which chang_etsion_bogy's default yield strength assumes)")
+        .positive();
+    p.real("max_pressure_over_hardness", 3.0, "1",
+           "Validity bound: a contact pressure above this many times hardness_Pa stops a run and fails a pressure "
+           "or steady solve (a fully plastic contact carries at most the hardness: the elastic answer is then "
+           "that many times off)")
+        .min(1.0);
+    p.real("max_approach_over_patch", 0.005, "1",
+           "Validity bound: an interference of the undeformed surfaces above this fraction of the contact patch's "
+           "smaller side stops a run and fails a pressure or steady solve: a strain of about that much (0.5 %, "
+           "near the yield strain of glass and DLC, hardness over modulus) is past linear elasticity")
+        .positive();
     return p;
   }
 };

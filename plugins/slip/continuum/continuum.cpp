@@ -26,6 +26,11 @@ class ContinuumSlip final : public hdisim::SlipModel {
     std::fill(couette.begin(), couette.end(), 1.0);
     std::fill(poiseuille.begin(), poiseuille.end(), 1.0);
   }
+
+  // The continuum regime of gas dynamics (no slip at the walls): Kn below 0.01.
+  hdisim::KnudsenRange knudsen_range() const override {
+    return {0.0, 0.01, "no-slip flow holds in the continuum regime, Kn <= 0.01"};
+  }
 };
 
 }  // namespace

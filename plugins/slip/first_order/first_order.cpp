@@ -14,6 +14,11 @@ class FirstOrderSlip final : public hdisim::SlipModel {
                    std::span<double> dqdD) const override {
     hdisim::slip::apply_law(hdisim::slip::kFirstOrder, D, qbar, dqdD);
   }
+
+  // Maxwell's first-order slip condition is derived for the slip-flow regime.
+  hdisim::KnudsenRange knudsen_range() const override {
+    return {0.0, 0.1, "first-order slip is derived for the slip-flow regime, Kn <= 0.1"};
+  }
 };
 
 }  // namespace

@@ -70,6 +70,13 @@ class FukuiKanekoSlip final : public hdisim::SlipModel {
     }
   }
 
+  // The exact solution holds for every Kn; the 1990 fits were made for D >= 0.01.
+  hdisim::KnudsenRange knudsen_range() const override {
+    if (!fit1990_) return {};
+    return {0.0, hdisim::slip::kHalfSqrtPi / Fit1990Law::kFitMin,
+            "the 1990 fits (table = \"fit1990\") were made for D >= 0.01, Kn <= 88.6"};
+  }
+
  private:
   FkTable table_;
   bool fit1990_;

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "hdisim/model_range.hpp"
 #include "hdisim/surface_grid.hpp"
 
 namespace hdisim {
@@ -20,6 +21,9 @@ struct ContactReport {
   int iterations = 0;          // iterations of the model's own solver (0 for closed-form models)
   double residual = 0;         // its final relative residual (0 for closed-form models)
   bool converged = true;       // false: the solver stopped at its iteration cap or diverged
+  // The quantities past the model's declared bounds (hardness, validity), each once at
+  // its worst; empty (no allocation) while the contact is within them.
+  std::vector<OutOfRange> out_of_range;
 };
 
 class ContactModel {

@@ -13,7 +13,7 @@ namespace hdisim {
 
 // Bump when any interface in sdk/include/hdisim changes layout or virtual table
 // (history: docs/architecture.md, "SDK ABI versions").
-inline constexpr int kSdkAbiVersion = 2;
+inline constexpr int kSdkAbiVersion = 3;
 
 #if defined(__clang__)
 #define HDISIM_COMPILER_ID "clang-" BOOST_STRINGIZE(__clang_major__)

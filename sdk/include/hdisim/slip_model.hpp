@@ -3,9 +3,18 @@
 // Newton solver calls it on every control-volume face at every iteration.
 #pragma once
 
+#include <limits>
 #include <span>
+#include <string>
 
 namespace hdisim {
+
+// The local Knudsen numbers Kn = (sqrt(pi)/2)/D over which a slip law was derived or
+// fitted; the framework warns where a solution's spacing takes it outside.
+struct KnudsenRange {
+  double min = 0, max = std::numeric_limits<double>::infinity();
+  std::string basis;  // why: "the 1990 fits were made for D >= 0.01"
+};
 
 class SlipModel {
  public:
@@ -28,6 +37,9 @@ class SlipModel {
   // D0 H (the ambient mean free path, as CML) with [shear] mean_free_path = "ambient".
   virtual void shear_factors(std::span<const double> D, std::span<double> couette,
                              std::span<double> poiseuille) const;
+
+  // Default (SDK): every Kn (an exact solution, or a law meant for the whole range).
+  virtual KnudsenRange knudsen_range() const;
 };
 
 }  // namespace hdisim

@@ -79,6 +79,11 @@ ParamList surface_params(bool plastic) {
   p.real("asperity_mean_height_m", 0.0, "m",
          "Height of the mean summit plane above the mean plane of the surface heights; the separation of the "
          "asperity model is h minus it. CML measures from the mean surface plane (0).");
+  p.real("min_separation_sigma", -3.0, "1",
+         "Validity bound: a separation (in units of sigma) below this anywhere stops a run and fails a pressure or "
+         "steady solve. At -3 sigma 99.9 % of the summits touch: the independent asperities the statistics assume "
+         "have merged into one surface (CML's tables start at 0 sigma).")
+      .max(0.0);
   return p;
 }
 

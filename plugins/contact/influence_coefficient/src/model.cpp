@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -226,7 +227,47 @@ ContactReport InfluenceCoefficientContact::pressure(std::span<const double> h, s
   r.iterations = s.iterations;
   r.residual = s.residual;
   r.converged = s.converged;
+  check_range(r);
   return r;
+}
+
+void InfluenceCoefficientContact::check_range(ContactReport& r) const {
+  const PatchLayout& l = *layout_;
+  const auto p = elastic_->pressure_Pa();
+  std::size_t peak = 0, deepest = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    if (p[k] > p[peak]) peak = k;
+    if (gap_cells_[k] < gap_cells_[deepest]) deepest = k;
+  }
+  auto centre = [&](std::size_t k, double& x, double& y) {
+    x = l.x0_m + (double(k % l.nx) + 0.5) * l.dx_m;
+    y = l.y0_m + (double(k / l.nx) + 0.5) * l.dy_m;
+  };
+  const double h = o_.hardness_Pa, limit = o_.max_pressure_over_hardness * h;
+  if (p[peak] > h) {
+    OutOfRange e{"elastic contact pressure", "Pa", p[peak], h, "the hardness (hardness_Pa): the surfaces would yield",
+                 0, 0, false};
+    if (p[peak] > limit) {
+      e.bound = limit;
+      e.bound_is = "max_pressure_over_hardness x hardness_Pa, past which the elastic answer has no meaning";
+      e.invalid = true;
+    }
+    centre(peak, e.x_m, e.y_m);
+    r.out_of_range.push_back(std::move(e));
+  }
+  // The rigid interference of the deepest cell against the half-space's extent.
+  const double approach = -gap_cells_[deepest], side = std::min(double(l.nx) * l.dx_m, double(l.ny) * l.dy_m);
+  if (approach > o_.max_approach_over_patch * side) {
+    char side_text[32];
+    std::snprintf(side_text, sizeof side_text, "%.4g", side);
+    OutOfRange e{"elastic approach (interference of the undeformed surfaces)", "m", approach,
+                 o_.max_approach_over_patch * side,
+                 std::string("max_approach_over_patch x the contact patch's smaller side (") + side_text +
+                     " m): strains beyond linear elasticity",
+                 0, 0, true};
+    centre(deepest, e.x_m, e.y_m);
+    r.out_of_range.push_back(std::move(e));
+  }
 }
 
 void InfluenceCoefficientContact::deformation(std::span<double> u) const {

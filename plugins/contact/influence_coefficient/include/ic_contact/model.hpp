@@ -35,6 +35,13 @@ struct ModelOptions {
   std::size_t patch_max_cells = 256;  // per direction
   FftPlanning planning = FftPlanning::estimate;
   int fft_threads = 1;
+  // The model's range (docs/physics/contact.md, "Validity"): an elastic pressure above
+  // the hardness is a warning (the surfaces would yield); above max_pressure_over_hardness
+  // times it, or an approach above max_approach_over_patch of the patch's smaller side
+  // (strains beyond linear elasticity), the answer is not valid.
+  double hardness_Pa = 10e9;
+  double max_pressure_over_hardness = 3;
+  double max_approach_over_patch = 0.005;
 };
 
 // Where the contact cells lie. On a uniform grid they are the nodes themselves
@@ -74,6 +81,7 @@ class InfluenceCoefficientContact : public ContactModel {
   void lay_out(const PatchLayout& layout, const ElasticPatch* previous, const PatchLayout* previous_layout);
   bool covered(std::size_t i, std::size_t j) const;
   void clear_fields(std::span<double> pressure_Pa);
+  void check_range(ContactReport& r) const;
 
   ModelOptions o_;
   RandomRoughness rough_;
