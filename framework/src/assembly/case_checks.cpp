@@ -69,7 +69,10 @@ void check_product(const RunConfig& config, const std::string& what, double cons
                    double limit, const std::string& unit, const std::string& why) {
   double log10_value = std::log10(constant);
   for (const auto& x : in) log10_value += x.power * std::log10(x.value);
-  if (log10_value <= std::log10(limit)) return;
+  // A zero input gives -inf (the number is 0: below the limit); a negative one NaN,
+  // which has no magnitude to judge: its own range check or another check (the ABS
+  // plane above the disk) names it, and this message must not print "nan".
+  if (!(log10_value > std::log10(limit))) return;
   // The input that pushes the number up most, relative to its typical value.
   std::size_t worst = 0;
   double push = -INFINITY;
@@ -194,6 +197,19 @@ void check_integrator(const RunConfig& config) {
             "is \"newmark\" (its damping is newmark_gamma)");
 }
 
+// [dynamics] dt_s at most t_end_s, at the line of the one the user wrote (the
+// other's default is what made them clash).
+void check_times(const RunConfig& config) {
+  const Params& d = config.section("dynamics");
+  const double dt = d.real("dt_s"), t_end = d.real("t_end_s");
+  if (dt <= t_end) return;
+  if (config.origins.count("dynamics.dt_s") || !config.origins.count("dynamics.t_end_s"))
+    fail_at(config, "dynamics.dt_s",
+            "[dynamics] dt_s: expected at most t_end_s (" + num(t_end) + " s), got " + num(dt) + " s");
+  fail_at(config, "dynamics.t_end_s",
+          "[dynamics] t_end_s: expected at least dt_s (" + num(dt) + " s), got " + num(t_end) + " s");
+}
+
 double meminfo_available_bytes() {
   std::ifstream in("/proc/meminfo");
   for (std::string key; in >> key;) {
@@ -238,6 +254,7 @@ void check_case_inputs(const RunConfig& config) {
   check_bearing(config);
   check_modes(config);
   check_integrator(config);
+  check_times(config);
 }
 
 }  // namespace hdisim

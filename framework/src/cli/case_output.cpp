@@ -1,5 +1,10 @@
 #include "hdisim/cli/case_output.hpp"
 
+#include <cstdio>
+#include <iostream>
+
+#include "hdisim/assembly/model_range.hpp"
+#include "hdisim/cli/result_dir.hpp"
 #include "hdisim/io/field_csv.hpp"
 #include "hdisim/io/plot.hpp"
 
@@ -77,6 +82,36 @@ std::string surface_summary(const SliderCase& c, const SurfaceLoads& s) {
     out += line;
   }
   return out;
+}
+
+std::vector<std::string> range_warnings(const SliderCase& c, const BearingSolution& s, const SurfaceLoads& sl,
+                                        const std::string& command) {
+  const std::vector<RangeNote> notes = range_notes(c, &s, sl);
+  // The warnings first, also when the state is refused: a pressure far past the
+  // hardness explains a refusal for the approach.
+  std::vector<std::string> lines;
+  for (const RangeNote& n : notes)
+    if (!n.range.invalid) {
+      lines.push_back(n.line());
+      std::cerr << "warning: " << lines.back() << "\n";
+    }
+  const auto where = [&](double x, double y) {
+    return io::Json().set("x_m", x).set("y_m", y).set("fh_min_m", s.fh_min_m).set("warnings", lines);
+  };
+  if (!c.contact && !(s.fh_min_m > 0)) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the slider is in the disk: the spacing is %.4g nm at x = %.4f mm, y = %.4f mm, and without a "
+                  "contact model ([contact] model) the air bearing has no meaning at a spacing <= 0 (raise [attitude] "
+                  "fh_m or pitch_rad, or choose a [contact] model)",
+                  command.c_str(), s.fh_min_m * 1e9, s.fh_min_location_m[0] * 1e3, s.fh_min_location_m[1] * 1e3);
+    throw RunFailure("physically_invalid", buf, where(s.fh_min_location_m[0], s.fh_min_location_m[1]));
+  }
+  if (const RangeNote* bad = first_invalid(notes))
+    throw RunFailure("physically_invalid",
+                     command + ": the contact is past what its model is valid for: " + bad->line(),
+                     where(bad->range.x_m, bad->range.y_m));
+  return lines;
 }
 
 }  // namespace hdisim::cli

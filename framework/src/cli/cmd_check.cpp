@@ -26,7 +26,8 @@ CommandSpec spec() {
 int run(const ParsedArgs& args, std::ostream& out) {
   PluginRegistry registry = make_registry(args);
   const RunConfig config = load_run_config(args, registry);
-  make_case(config, registry);
+  SliderCase c = make_case(config, registry);
+  check_dynamic_start(config, c);
   ResultDir::check_folder(config);
   std::string summary;
   for (const auto& s : plugin_sections()) {

@@ -27,6 +27,7 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, con
   const BearingSolution s = c.solver->solve(c.attitude);
   SurfaceLoads sl;
   c.surface->evaluate(s.spacing_m, InPlaneMotion{}, sl);
+  const std::vector<std::string> warnings = range_warnings(c, s, sl, "pressure");
   const std::filesystem::path dir = results.staging();
   const double fh_transducer = transducer_spacing_m(c, c.attitude);
 
@@ -47,7 +48,8 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, con
                            .set("roll_rad", c.attitude.roll_rad))
       .set("slip_model", c.slip.name)
       .set("grid", std::vector<double>{double(c.solver->grid().nx()), double(c.solver->grid().ny())})
-      .set("fields", "pressure_fields.csv");
+      .set("fields", "pressure_fields.csv")
+      .set("warnings", warnings);
   j.write(dir / "pressure.json");
   write_case_fields(dir, "pressure", c, s);
 

@@ -158,6 +158,7 @@ io::Json stats_of(const std::vector<double>& x, double dt) {
 int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir& results, bool resume,
              const std::string& resume_command, std::ostream& out) {
   SliderCase c = make_case(config, registry, CaseUse::dynamic);
+  if (!resume) check_dynamic_start(config, c);
   DynamicRunSetup setup;
   setup.dynamics = DynamicsOptions::from(config.section("dynamics"));
   setup.steady = SteadyOptions::from(config.section("steady"));
@@ -179,10 +180,17 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
     throw;
   }
   progress.finish();
-  if (!r.failure.empty())
-    throw RunFailure("diverged", "run: " + r.failure + "; the history so far is in " +
-                                     results.final_path("history.csv").string(),
-                     io::Json().set("t_s", r.final.t_s).set("step", r.final.step).set("history", "history.csv"));
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  if (!r.failure.empty()) {
+    io::Json d;
+    d.set("t_s", r.final.t_s).set("step", r.final.step).set("history", "history.csv");
+    if (r.failure_cause == "physically_invalid")
+      d.set("x_m", r.invalid.x_m).set("y_m", r.invalid.y_m).set("fh_min_m", r.invalid.spacing_m);
+    d.set("warnings", r.warnings);
+    throw RunFailure(r.failure_cause.empty() ? "diverged" : r.failure_cause,
+                     "run: " + r.failure + "; the history so far is in " + results.final_path("history.csv").string(),
+                     d);
+  }
 
   // Spectra and statistics of every signal over the history written so far.
   const HistoryTable h = read_history(results.final_path("history.csv"));
@@ -230,7 +238,8 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   j.set("steps", s.step).set("steps_cut", s.steps_cut).set("steps_refined", s.steps_refined).set("substeps", s.substeps)
       .set("coupling_iterations", s.coupling_iterations).set("reynolds_iterations", s.reynolds_iterations)
       .set("wall_s", r.wall_s).set("wall_per_step_s", steps_here > 0 ? r.wall_s / double(steps_here) : 0.0)
-      .set("history", "history.csv").set("spectra", "spectra.csv").set("signals", signals);
+      .set("history", "history.csv").set("spectra", "spectra.csv").set("signals", signals)
+      .set("warnings", r.warnings);
   if (r.resumed_at_s >= 0) j.set("resumed_at_s", r.resumed_at_s);
   j.write(dir / "summary.json");
   if (c.output.plots && h.rows() >= 8) {
@@ -246,22 +255,32 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   };
   char line[1024];
   std::snprintf(line, sizeof line,
-                "run %s at t = %.4g ms (%ld steps of %.3g s, %ld cut, %ld refined, %ld sub-steps, %.1f s, %.3g ms/step)\n"
-                "  minimum spacing: mean %.3f nm, peak-to-peak %.3f nm\n"
-                "  contact force: mean %.4g mN, peak-to-peak %.4g mN\n"
-                "  down-track: peak-to-peak %.4g nm, off-track: peak-to-peak %.4g nm\n",
+                "run %s at t = %.4g ms (%ld steps of %.3g s, %ld cut, %ld refined, %ld sub-steps, %.1f s, %.3g ms/step)\n",
                 r.completed ? "completed" : (r.interrupted ? "INTERRUPTED" : "stopped"), s.t_s * 1e3, s.step, o.dt_s,
-                s.steps_cut, s.steps_refined, s.substeps, r.wall_s, steps_here > 0 ? 1e3 * r.wall_s / double(steps_here) : 0.0,
-                sig("fh_min_m", "mean") * 1e9, sig("fh_min_m", "peak_to_peak") * 1e9, sig("contact_N", "mean") * 1e3,
-                sig("contact_N", "peak_to_peak") * 1e3, sig("down_track_m", "peak_to_peak") * 1e9,
-                sig("off_track_m", "peak_to_peak") * 1e9);
+                s.steps_cut, s.steps_refined, s.substeps, r.wall_s, steps_here > 0 ? 1e3 * r.wall_s / double(steps_here) : 0.0);
   out << line;
+  // Statistics need 8 rows of history (a run stopped sooner has none to print).
+  if (signals.value().contains("fh_min_m")) {
+    std::snprintf(line, sizeof line,
+                  "  minimum spacing: mean %.3f nm, peak-to-peak %.3f nm\n"
+                  "  contact force: mean %.4g mN, peak-to-peak %.4g mN\n"
+                  "  down-track: peak-to-peak %.4g nm, off-track: peak-to-peak %.4g nm\n",
+                  sig("fh_min_m", "mean") * 1e9, sig("fh_min_m", "peak_to_peak") * 1e9, sig("contact_N", "mean") * 1e3,
+                  sig("contact_N", "peak_to_peak") * 1e3, sig("down_track_m", "peak_to_peak") * 1e9,
+                  sig("off_track_m", "peak_to_peak") * 1e9);
+    out << line;
+  } else {
+    out << "  " << h.rows() << " history rows: too few for statistics (8 needed)\n";
+  }
   const auto& pk = signals.value();
   if (pk.contains("x_m") && !pk["x_m"]["peaks"].empty()) {
-    std::snprintf(line, sizeof line, "  dominant in-plane frequency %.4g kHz, vertical %.4g kHz\n",
-                  pk["x_m"]["peaks"][0]["f_Hz"].get<double>() * 1e-3,
-                  pk["fh_min_m"]["peaks"].empty() ? NAN : pk["fh_min_m"]["peaks"][0]["f_Hz"].get<double>() * 1e-3);
+    std::snprintf(line, sizeof line, "  dominant in-plane frequency %.4g kHz", pk["x_m"]["peaks"][0]["f_Hz"].get<double>() * 1e-3);
     out << line;
+    if (!pk["fh_min_m"]["peaks"].empty()) {
+      std::snprintf(line, sizeof line, ", vertical %.4g kHz", pk["fh_min_m"]["peaks"][0]["f_Hz"].get<double>() * 1e-3);
+      out << line;
+    }
+    out << "\n";
   }
   out << "  wrote " << results.final_path("history.csv").string() << ", spectra.csv, summary.json"
       << (c.output.plots ? ", dynamics.png, dynamics_in_plane.png" : "") << "\n";
@@ -276,6 +295,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   auto registry = make_registry(args);
   const RunConfig config = load_command_config(args, registry, "run");
   ResultDir results(config, "run");
+  results.lock();  // history.csv and checkpoint.h5 are written in place: one run per folder
   const bool resume = args.flag("resume");
   if (resume) results.keep_earlier_results();
   const std::string resume_command = repeat_command("run", args, results.dir(), "--resume");

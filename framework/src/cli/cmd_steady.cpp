@@ -2,11 +2,14 @@
 // suspension's static load, from the initial attitude of [attitude].
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 
+#include "hdisim/assembly/model_range.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/cli/case_output.hpp"
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
+#include "hdisim/cli/equilibrium_hint.hpp"
 #include "hdisim/cli/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/io/field_csv.hpp"
@@ -67,9 +70,22 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, Res
                    dir / "steady_history.png", "Steady attitude iterations");
   if (!r.converged) {
     const auto& last = r.history.back();
-    throw RunFailure("steady_not_converged", "steady attitude " + r.failure + "; see steady_history.csv",
+    std::string failure = r.failure;
+    if (failure.rfind("no equilibrium", 0) == 0)
+      failure += equilibrium_hint(config, registry, last.attitude,
+                                  {last.force_error, last.pitch_error, last.roll_error},
+                                  SteadyOptions::from(config.section("steady")));
+    // The models' ranges at the last attitude explain a stall too (a grid too coarse
+    // for the contact patch).
+    std::vector<std::string> warnings;
+    for (const RangeNote& n : range_notes(c, &s, sl)) {
+      warnings.push_back(n.line());
+      std::cerr << "warning: " << warnings.back() << "\n";
+    }
+    throw RunFailure("steady_not_converged", "steady attitude " + failure + "; see steady_history.csv",
                      io::Json()
-                         .set("failure", r.failure)
+                         .set("failure", failure)
+                         .set("warnings", warnings)
                          .set("iterations", r.iterations)
                          .set("reynolds_iterations", r.reynolds_iterations)
                          .set("last_attitude", io::Json()
@@ -83,6 +99,7 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, Res
                          .set("history", "steady_history.csv"));
   }
 
+  const std::vector<std::string> warnings = range_warnings(c, s, sl, "steady");
   io::Json j;
   j.set("converged", r.converged);
   j.set("fh_tec_m", r.attitude.fh_m)
@@ -108,7 +125,8 @@ int solve_and_write(const RunConfig& config, const PluginRegistry& registry, Res
       .set("wall_s", r.wall_s)
       .set("slip_model", c.slip.name)
       .set("grid", std::vector<double>{double(c.grid().nx()), double(c.grid().ny())})
-      .set("fields", "steady_fields.csv");
+      .set("fields", "steady_fields.csv")
+      .set("warnings", warnings);
   j.write(dir / "steady.json");
   write_case_fields(dir, "steady", c, s);
 

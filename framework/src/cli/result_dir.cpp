@@ -1,10 +1,13 @@
 #include "hdisim/cli/result_dir.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <new>
 #include <vector>
@@ -137,7 +140,7 @@ void ResultDir::check_folder(const RunConfig& config) {
 }
 
 ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origin)
-    : dir_(dir.empty() ? fs::path(".") : std::move(dir)), command_(std::move(command)) {
+    : dir_(dir.empty() ? fs::path(".") : std::move(dir)), origin_(origin), command_(std::move(command)) {
   const auto refuse = [&](const std::string& why) { cli::refuse(origin, why); };
   refuse_non_folder(dir_, origin);
   std::error_code ec;
@@ -155,6 +158,33 @@ ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origi
 ResultDir::~ResultDir() {
   std::error_code ec;
   fs::remove_all(staging_, ec);
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+}
+
+void ResultDir::lock() {
+  const fs::path file = dir_ / (".hdisim_" + command_ + ".lock");
+  lock_fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0)
+    cli::refuse(origin_, "cannot write in the output folder '" + dir_.string() + "': " + std::strerror(errno));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    char holder[32] = {};
+    const ssize_t n = ::pread(lock_fd_, holder, sizeof holder - 1, 0);
+    std::string pid = n > 0 ? std::string(holder, std::size_t(n)) : "";
+    pid = pid.substr(0, pid.find_first_not_of("0123456789"));
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    if (err != EWOULDBLOCK)
+      cli::refuse(origin_, "cannot lock the output folder '" + dir_.string() + "': " + std::strerror(err));
+    cli::refuse(origin_, "'" + dir_.string() + "' is in use by another `hdisim " + command_ + "`" +
+                             (pid.empty() ? "" : " (process " + pid + ")") +
+                             ", which writes its files there as it goes; wait for it to end, or give another "
+                             "folder (-o)");
+  }
+  // Who holds it, for the message of the one refused.
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) != ssize_t(pid.size()))
+    return;  // the lock holds all the same; only the refusal's message loses the process id
 }
 
 int ResultDir::run(const std::function<int()>& body) {

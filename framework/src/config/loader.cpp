@@ -126,6 +126,9 @@ struct Loader {
       model = *s.default_model;
     } else if (auto str = model_node->as_string()) {
       model = str->get();
+      // Where the choice was written: a check that blames the model (a disk profile
+      // that puts the start into the disk) names that line or --set.
+      out.origins[dotted] = diag.origin(dotted, model_node->source());
     } else {
       diag.fail(dotted, model_node->source(),
                 "[" + s.kind + "] model: expected a string naming a " + k.noun + ", got " + describe(*model_node));

@@ -1,5 +1,6 @@
 #include "hdisim/core/dynamics_options.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace hdisim {
@@ -112,9 +113,12 @@ DynamicsOptions DynamicsOptions::from(const Params& p) {
   o.checkpoint_every_s = p.real("checkpoint_every_s");
   o.snapshot_every_s = p.real("snapshot_every_s");
   o.progress = p.boolean("progress");
-  if (o.dt_s > o.t_end_s)
-    throw std::invalid_argument("[dynamics] dt_s (" + std::to_string(o.dt_s) + " s) is longer than t_end_s (" +
-                                std::to_string(o.t_end_s) + " s)");
+  if (o.dt_s > o.t_end_s) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "[dynamics] dt_s: expected at most t_end_s (%.4g s), got %.4g s", o.t_end_s,
+                  o.dt_s);
+    throw std::invalid_argument(buf);
+  }
   return o;
 }
 

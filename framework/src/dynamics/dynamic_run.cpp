@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "hdisim/dynamics/checkpoint.hpp"
 #include "hdisim/dynamics/history.hpp"
+#include "hdisim/io/atomic_file.hpp"
 
 namespace hdisim {
 
@@ -24,6 +26,22 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
   const auto history_file = setup.output_dir / "history.csv";
   const auto checkpoint_file = setup.output_dir / "checkpoint.h5";
 
+  // Temporaries of checkpoints that a killed run was writing (the checkpoint itself is
+  // replaced atomically: it is the last complete one).
+  io::remove_stale_temporaries(checkpoint_file);
+  // The last checkpoint on disk, for the message of a write that fails (a full disk).
+  double saved_t = -1;
+  long saved_step = -1;
+  auto write_failed = [&](const std::exception& e) {
+    char kept[200];
+    if (saved_step >= 0)
+      std::snprintf(kept, sizeof kept, "; the last checkpoint (step %ld, t = %.6g s) is kept: make room and continue "
+                    "with --resume", saved_step, saved_t);
+    else
+      std::snprintf(kept, sizeof kept, "; no checkpoint was written: make room and run again");
+    return std::runtime_error(e.what() + std::string(kept));
+  };
+
   StepperState state;
   std::unique_ptr<SliderForces> forces;
   std::unique_ptr<HistoryWriter> history;
@@ -36,6 +54,8 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     out.started_from_steady = restored.started_from_steady;
     out.steady_attitude = restored.steady_attitude;
     out.resumed_at_s = state.t_s;
+    saved_t = state.t_s;
+    saved_step = state.step;
     forces = std::make_unique<SliderForces>(c, o, out.reference);
     // The checkpoint's film as it is: solving for a film at rest first, from ambient
     // pressure, does not converge with the slider in contact (and would be replaced).
@@ -70,11 +90,44 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     state.q[3] = ip[0], state.q[4] = ip[1], state.q[5] = ip[2];
   }
   TimeStepper stepper(*forces, o, state);
+  // Every recorded state is checked against the models' ranges: a warning is kept at
+  // its worst, a state past a model's validity (or in the disk without contact) stops
+  // the run as a divergence does, its history so far kept.
+  RangeLog ranges;
+  // The grid against the contact patch where the contact carries most: every
+  // contact starts one node wide.
+  double most_contact_N = 0;
+  std::vector<RangeNote> resolution;
+  double resolution_t = 0;
+  auto valid = [&](const StepperState& s, const ForceRecord& r) {
+    const std::vector<RangeNote> notes = range_notes(c, o.air_bearing ? &forces->film() : nullptr, r.surface, false);
+    ranges.add(notes, s.t_s);
+    if (r.surface.contact.fz_N > most_contact_N) {
+      most_contact_N = r.surface.contact.fz_N;
+      resolution = resolution_notes(c);
+      resolution_t = s.t_s;
+    }
+    InvalidState bad = invalid_state(c, o, r, s.t_s, notes, out.started_from_steady);
+    if (bad.message.empty()) return true;
+    out.failure = std::move(bad.message);
+    out.failure_cause = "physically_invalid";
+    out.invalid = std::move(bad);
+    return false;
+  };
   // A resumed run has its acceleration and iteration matrix from the checkpoint;
   // re-evaluating the forces at the restored state would not repeat the original run.
+  bool start_valid = true;
+  auto append = [&](const std::vector<double>& row) {
+    try {
+      history->append(row);
+    } catch (const std::exception& e) {
+      throw write_failed(e);
+    }
+  };
   if (!setup.resume) {
     stepper.initialise();
-    history->append(history_row(stepper.state(), stepper.record(), c, 0, 0.0));
+    append(history_row(stepper.state(), stepper.record(), c, 0, 0.0));
+    start_valid = valid(stepper.state(), stepper.record());
   }
 
   auto save = [&] {
@@ -87,7 +140,13 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
     cp.rows = history->rows();
     cp.film = forces->film_state();
     if (c.contact) cp.contact_state = c.contact.object->state();
-    write_checkpoint(checkpoint_file, cp, c, o.dt_s);
+    try {
+      write_checkpoint(checkpoint_file, cp, c, o.dt_s);
+    } catch (const std::exception& e) {
+      throw write_failed(e);
+    }
+    saved_t = cp.state.t_s;
+    saved_step = cp.state.step;
   };
 
   const long n_steps = std::lround(o.t_end_s / o.dt_s);
@@ -107,26 +166,42 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
   auto last_checkpoint = Clock::now();
   const long snapshot_every =
       o.snapshot_every_s > 0 ? std::max(1L, std::lround(o.snapshot_every_s / o.dt_s)) : 0;
-  while (stepper.state().step < n_steps) {
+  while (start_valid && stepper.state().step < n_steps) {
     if (setup.interrupt && setup.interrupt->load()) {
       out.interrupted = true;
       break;
     }
     if (!stepper.advance()) {
+      // A state past the models' validity ahead (a disk bump rising into the slider)
+      // is what made the step fail: say so rather than "diverged".
+      InvalidState bad = invalid_after_failed_step(c, o, stepper.record(), stepper.state().t_s,
+                                                   out.started_from_steady);
+      if (!bad.message.empty()) {
+        std::string why = stepper.failure();  // without the solver's residual history
+        if (const auto at = why.find(" (history:"); at != std::string::npos) why = why.substr(0, at) + ")";
+        out.failure = bad.message + " (" + why + ")";
+        out.failure_cause = "physically_invalid";
+        out.invalid = std::move(bad);
+        break;
+      }
       out.failure = stepper.failure();
+      out.failure_cause = "diverged";
       break;
     }
     const StepperState& s = stepper.state();
     const ForceRecord& r = stepper.record();
-    if (s.step % o.output_every == 0)
-      history->append(history_row(s, r, c, stepper.last_iterations(), stepper.last_substep_s()));
+    if (s.step % o.output_every == 0) append(history_row(s, r, c, stepper.last_iterations(), stepper.last_substep_s()));
     if (snapshot_every && s.step % snapshot_every == 0)
       write_snapshot(setup.output_dir / "snapshots", s.step, s.t_s, forces->film(), c);
     if (setup.on_step) setup.on_step(s, r);
     if (!std::isfinite(r.fh_min_m)) {
-      out.failure = "the minimum spacing is not finite at t = " + std::to_string(s.t_s) + " s";
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "the minimum spacing is not finite at t = %.6g s", s.t_s);
+      out.failure = buf;
+      out.failure_cause = "diverged";
       break;
     }
+    if (!valid(s, r)) break;
     if (r.fh_min_m > o.max_spacing_m) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
@@ -134,6 +209,7 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
                     "(the slider flies away)",
                     r.fh_min_m, o.max_spacing_m, s.t_s);
       out.failure = buf;
+      out.failure_cause = "diverged";
       break;
     }
     if (o.checkpoint_every_s > 0 && seconds_since(last_checkpoint) >= o.checkpoint_every_s) checkpoint_due = true;
@@ -155,6 +231,12 @@ DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup) {
   out.final = stepper.state();
   out.completed = out.failure.empty() && !out.interrupted && out.final.step >= n_steps;
   out.rows = history->rows();
+  out.warnings = ranges.lines();
+  for (const RangeNote& n : resolution) {
+    char at[80];
+    std::snprintf(at, sizeof at, " (at the largest contact force, t = %.6g s)", resolution_t);
+    out.warnings.push_back(n.line() + at);
+  }
   out.wall_s = seconds_since(t0);
   return out;
 }

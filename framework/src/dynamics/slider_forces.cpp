@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -138,20 +139,21 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
     const BearingLoads& b = trial_.loads;
     rec.air = PlaneLoad{b.shear_fx_N, b.shear_fy_N, b.load_N, b.mx_N_m, b.my_N_m, b.shear_mz_N_m};
     rec.reynolds_iterations = trial_.iterations;
-    rec.fh_min_m = trial_.fh_min_m;
     h = trial_.spacing_m;
   } else {
     const auto& d = c_.solver->depth_m();
-    double hmin = INFINITY;
     for (std::size_t j = 0; j < g.ny(); ++j)
       for (std::size_t i = 0; i < g.nx(); ++i) {
         const std::size_t k = g.index(i, j);
         spacing_[k] = a.plane_spacing_m(L_, g.x_m[i], g.y_m[j]) + d[k] - (z.empty() ? 0.0 : z[k]);
-        hmin = std::min(hmin, spacing_[k]);
       }
-    rec.fh_min_m = hmin;
     h = spacing_;
   }
+  // The minimum spacing and where it is (the first node of the least), for the
+  // history and for the run's stop when the slider enters the disk.
+  rec.fh_min_node = std::size_t(std::min_element(h.begin(), h.end()) - h.begin());
+  rec.fh_min_m = h[rec.fh_min_node];
+  rec.z_disk_at_min_m = z.empty() ? 0.0 : z[rec.fh_min_node];
   rec.z_disk_tec_m = z.empty() ? 0.0 : z[tec_node_];
   rec.fh_transducer_m = transducer_spacing_m(c_, a);
   if (std::isfinite(rec.fh_transducer_m) && !z.empty())
@@ -190,9 +192,11 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
     for (int k = 0; k < 6; ++k) f[k] += e[k];
   }
   for (int k = 0; k < 6; ++k)
-    if (!std::isfinite(f[k]))
-      throw std::runtime_error("non-finite generalized force (degree of freedom " + std::to_string(k) +
-                               ") at t = " + std::to_string(t) + " s");
+    if (!std::isfinite(f[k])) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "non-finite generalized force (degree of freedom %d) at t = %.6g s", k, t);
+      throw std::runtime_error(buf);
+    }
   return f;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Dense>
 
@@ -250,8 +251,11 @@ bool TimeStepper::advance() {
     rec_ = start_rec;
     s_.refresh = true;
     if (level > o_.max_step_cuts) {
-      failure_ = "the step at t = " + std::to_string(start.t_s) + " s failed even at dt = " +
-                 std::to_string(o_.dt_s / (1 << o_.max_step_cuts)) + " s (" + why + ")";
+      // %g: std::to_string's fixed six decimals print a microsecond as 0.000001.
+      char at[96];
+      std::snprintf(at, sizeof at, "the step at t = %.6g s failed even at dt = %.4g s (", start.t_s,
+                    o_.dt_s / (1 << o_.max_step_cuts));
+      failure_ = at + why + ")";
       s_.cut_level = o_.max_step_cuts;
       return false;
     }

@@ -1,6 +1,7 @@
 #include "hdisim/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hdisim::io {
 
@@ -31,15 +33,34 @@ void sync_path(const fs::path& p, bool folder) {
 
 fs::path folder_of(const fs::path& target) { return target.has_parent_path() ? target.parent_path() : fs::path("."); }
 
+// ".NAME.tmp.": a temporary of NAME is this, the writer's process id, '.', a counter.
+std::string temporary_prefix(const fs::path& target) { return "." + target.filename().string() + ".tmp."; }
+
 }  // namespace
+
+std::size_t remove_stale_temporaries(const fs::path& target) {
+  const std::string prefix = temporary_prefix(target);
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder_of(target), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string id = name.substr(prefix.size(), name.find('.', prefix.size()) - prefix.size());
+    if (id.empty() || id.size() > 9 || id.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = pid_t(std::stol(id));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) stale.push_back(it->path());
+  }
+  std::size_t removed = 0;
+  for (const auto& p : stale) removed += fs::remove(p, ec) ? 1 : 0;
+  return removed;
+}
 
 AtomicReplacement::AtomicReplacement(fs::path target) : target_(std::move(target)) {
   // Unique within the folder: the pid separates processes, the counter threads and calls.
   static std::atomic<unsigned> counter{0};
   const fs::path folder = folder_of(target_);
   fs::create_directories(folder);
-  tmp_ = folder / ("." + target_.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                   std::to_string(counter++));
+  tmp_ = folder / (temporary_prefix(target_) + std::to_string(::getpid()) + "." + std::to_string(counter++));
 }
 
 AtomicReplacement::~AtomicReplacement() {

@@ -387,6 +387,14 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
   return out;
 }
 
+std::array<double, 3> scaled_imbalance(const SteadyProblem& problem, const Attitude& attitude,
+                                       const SteadyOptions& options) {
+  SteadyRun run(problem, options);
+  Eval e;
+  run.evaluate(attitude, {}, e);
+  return e.scaled;
+}
+
 SteadyResult solve_steady(BearingSolver& solver, const SuspensionModel& suspension, const Attitude& initial,
                           const SteadyOptions& options) {
   SteadyOptions o = options;

@@ -71,6 +71,14 @@ SteadyProblem steady_problem(SliderCase& c);
 // Spacing of the undeformed surfaces at the transducer ([slider] transducer_m) at an
 // attitude over a flat disk, or NaN when the config names no transducer.
 double transducer_spacing_m(const SliderCase& c, const Attitude& a);
+// [dynamics] start = "attitude": the start ([attitude] plus the start offsets) against
+// the disk at t = 0 (with the disk profile's height there). Without a contact model
+// every node must be above the disk; with one, the contact there within the model's
+// validity. Throws ConfigError at the input that put it there: the start offset, the
+// disk profile, or [attitude]. `check` and `run` call it; a start from the steady
+// attitude is checked by the run at t = 0, once that attitude is known.
+void check_dynamic_start(const RunConfig& config, SliderCase& c);
+
 // What make_case checks short of building the solver (which costs seconds on fine
 // grids): every chosen plugin is created, the ABS geometry read and the grid built.
 // A study checks each of its cases with it before running any.

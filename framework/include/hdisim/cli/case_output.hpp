@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/io/json.hpp"
@@ -24,5 +25,12 @@ void add_surface_results(io::Json& j, const SliderCase& c, const SurfaceLoads& s
 
 // The one-paragraph summary lines of the surface physics (empty when all is off).
 std::string surface_summary(const SliderCase& c, const SurfaceLoads& s);
+
+// The solved state against its models' ranges (assembly/model_range.hpp): throws
+// RunFailure "physically_invalid" (`command`: the message's prefix) for a spacing <= 0
+// without a contact model or a note past a model's validity; prints the other notes
+// on stderr as warnings and returns them for the result's `warnings`.
+std::vector<std::string> range_warnings(const SliderCase& c, const BearingSolution& s, const SurfaceLoads& sl,
+                                        const std::string& command);
 
 }  // namespace hdisim::cli

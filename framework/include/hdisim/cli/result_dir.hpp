@@ -88,6 +88,11 @@ class ResultDir {
   // A failure leaves the results of the command's earlier run in place (a resume
   // that fails must not cost the run it was continuing).
   void keep_earlier_results() { keep_earlier_ = true; }
+  // For a command that writes files in place (live()): holds the folder's lock,
+  // OUTPUT/.hdisim_<command>.lock (flock, released when the process ends however it
+  // ends), so that a second such command into the folder is refused before it touches
+  // anything: ConfigError naming the folder and the process that has it.
+  void lock();
   // For a config that did not load: writes DIR/<command>_failure.json (cause
   // "config") and removes nothing. Returns the note for the message, as run() adds.
   static std::string report_config_failure(const std::filesystem::path& dir, const std::string& command,
@@ -114,6 +119,8 @@ class ResultDir {
                bool keep_previous = false);
 
   std::filesystem::path dir_, staging_;
+  ValueOrigin origin_;
+  int lock_fd_ = -1;
   std::string command_, config_;
   std::set<std::string> diagnostics_, live_;
   bool keep_earlier_ = false;

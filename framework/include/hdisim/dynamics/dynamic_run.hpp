@@ -1,6 +1,6 @@
 // A whole dynamic run: the initial state (steady flying attitude plus offsets, or a
-// given attitude), the time loop, history.csv as it goes, checkpoints, interruption
-// and divergence. The CLI's `hdisim run` and any other driver call run_dynamics().
+// given attitude), the time loop, history.csv as it goes, checkpoints, interruption,
+// divergence and physically invalid states (validity.hpp), the models' range warnings. The CLI's `hdisim run` and any other driver call run_dynamics().
 #pragma once
 
 #include <atomic>
@@ -11,6 +11,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/core/dynamics_options.hpp"
 #include "hdisim/dynamics/time_stepper.hpp"
+#include "hdisim/dynamics/validity.hpp"
 #include "hdisim/steady/steady_solver.hpp"
 
 namespace hdisim {
@@ -28,7 +29,12 @@ struct DynamicRunSetup {
 struct DynamicRunResult {
   bool completed = false;    // reached t_end_s
   bool interrupted = false;  // stopped by *interrupt
-  std::string failure;       // why it stopped early (diverged, failed step); empty otherwise
+  std::string failure;       // why it stopped early (diverged, failed step, invalid); empty otherwise
+  // "diverged" (a failed step, a spacing past max_spacing_m) or "physically_invalid"
+  // (in the disk without contact, or past the contact model's validity: `invalid`).
+  std::string failure_cause;
+  InvalidState invalid;
+  std::vector<std::string> warnings;  // the models' range warnings, each at its worst (RangeLog)
   StepperState final;
   Vec6 reference{};          // the state the suspension springs rest at
   Attitude initial_attitude;

@@ -32,6 +32,8 @@ struct ForceRecord {
   SurfaceLoads surface;
   Wrench suspension;      // at the mass centre
   double fh_min_m = 0;    // minimum spacing over the nodes
+  std::size_t fh_min_node = 0;  // the node where it is
+  double z_disk_at_min_m = 0;   // the disk's height there
   double z_disk_tec_m = 0;  // disk height under the trailing-edge centre
   double fh_transducer_m = 0;  // NaN without a transducer
   int reynolds_iterations = 0;

@@ -37,6 +37,10 @@ class AtomicReplacement {
 void replace_file_atomically(const std::filesystem::path& target,
                              const std::function<void(const std::filesystem::path& temporary)>& write);
 
+// Removes the temporaries of replacements of `target` that processes no longer
+// running left behind (killed while writing); returns how many.
+std::size_t remove_stale_temporaries(const std::filesystem::path& target);
+
 // The same for a text: the file holds exactly `text` afterwards.
 void write_text_atomically(const std::filesystem::path& target, std::string_view text);
 

@@ -29,6 +29,7 @@ class Json {
   Json(const char* v) : value_(std::string(v)) {}
   Json(std::string v) : value_(std::move(v)) {}
   Json(std::vector<double> v) : value_(std::move(v)) {}
+  Json(std::vector<std::string> v) : value_(std::move(v)) {}
   Json(std::initializer_list<double> v) : Json(std::vector<double>(v)) {}
   explicit Json(nlohmann::ordered_json v) : value_(std::move(v)) {}
 

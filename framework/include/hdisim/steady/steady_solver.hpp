@@ -85,6 +85,12 @@ std::array<double, 3> balance_residual(const BearingLoads& air, const StaticLoad
 Point3 load_point(const StaticLoad& s, double length_m, double height_m);
 
 SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial, const SteadyOptions& options = {});
+
+// The scaled imbalance [force / preload, moments / (preload L)] at one attitude, as
+// solve_steady measures it (one Reynolds solve): for a failure's hint, which inputs
+// change it most.
+std::array<double, 3> scaled_imbalance(const SteadyProblem& problem, const Attitude& attitude,
+                                       const SteadyOptions& options = {});
 // Air bearing only, no in-plane moments (the balance of CML's pressure-only solve).
 SteadyResult solve_steady(BearingSolver& solver, const SuspensionModel& suspension, const Attitude& initial,
                           const SteadyOptions& options = {});
