@@ -19,7 +19,7 @@ set(HDISIM_DEPS_config hdisim_plugin hdisim_geometry hdisim_reynolds hdisim_stea
 set(HDISIM_DEPS_assembly hdisim_config hdisim_plugin hdisim_geometry hdisim_reynolds hdisim_loads hdisim_steady)
 set(HDISIM_DEPS_dynamics hdisim_assembly hdisim_steady hdisim_io hdisim_signal)
 set(HDISIM_DEPS_modes hdisim_dynamics hdisim_assembly hdisim_io)
-set(HDISIM_DEPS_study hdisim_assembly hdisim_config hdisim_io tomlplusplus::tomlplusplus)
+set(HDISIM_DEPS_study hdisim_assembly hdisim_config hdisim_dynamics hdisim_io tomlplusplus::tomlplusplus)
 set(HDISIM_DEPS_cli hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
 
 add_library(hdisim_core INTERFACE)

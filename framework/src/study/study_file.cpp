@@ -13,6 +13,7 @@
 #include "../config/toml_values.hpp"
 #include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/study/result_schema.hpp"
 #include "hdisim/study/study.hpp"
 #include "toml_text.hpp"
 
@@ -155,6 +156,8 @@ struct Reader {
       for (const auto& e : *m->as_array())
         if (auto problem = metric_path_problem(e.as_string()->get()); !problem.empty())
           diag.fail("study.metrics", e.source(), "[study] metrics: " + problem);
+        else if (auto missing = metric_schema_problem(out.command, e.as_string()->get()); !missing.empty())
+          diag.fail("study.metrics", e.source(), "[study] metrics: " + missing);
     }
   }
 
