@@ -73,27 +73,32 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, long keep_rows) 
     const auto& names = history_columns();
     for (std::size_t k = 0; k < names.size(); ++k) std::fprintf(f_, "%s%s", k ? "," : "", names[k].c_str());
     std::fprintf(f_, "\n");
-    std::fflush(f_);
+    if (std::fflush(f_) != 0) throw std::runtime_error(file.string() + ": write failed (" + std::strerror(errno) + ")");
     return;
   }
   // Resume: keep the header and the first keep_rows rows; a run killed after its last
-  // checkpoint may have written more, which the resumed run writes again.
-  std::ifstream in(file);
+  // checkpoint may have written more, which the resumed run writes again. The rows
+  // beyond are cut off in place (truncate), not rewritten: a rewrite that fails on a
+  // full disk would lose the rows the checkpoint needs.
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot read the history to resume");
-  std::string line, kept;
+  std::string line;
+  std::uintmax_t kept_bytes = 0;
   long n = -1;
   while (n < keep_rows && std::getline(in, line)) {
-    kept += line + "\n";
+    if (in.eof()) break;  // a last line without its newline: cut short by a failed write
+    kept_bytes += line.size() + 1;
     ++n;
   }
   if (n < keep_rows)
     throw std::runtime_error(file.string() + ": has " + std::to_string(n) + " rows, the checkpoint expects " +
                              std::to_string(keep_rows));
   in.close();
-  f_ = std::fopen(file.c_str(), "w");
+  std::error_code ec;
+  std::filesystem::resize_file(file, kept_bytes, ec);
+  if (ec) throw std::runtime_error(file.string() + ": cannot cut the history to the checkpoint's rows (" + ec.message() + ")");
+  f_ = std::fopen(file.c_str(), "a");
   if (!f_) throw std::runtime_error(file.string() + ": cannot write (" + std::strerror(errno) + ")");
-  std::fputs(kept.c_str(), f_);
-  std::fflush(f_);
   rows_ = keep_rows;
 }
 

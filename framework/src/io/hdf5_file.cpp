@@ -2,9 +2,13 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace hdisim::io {
 
@@ -110,14 +114,22 @@ void check_finite(const fs::path& file, const std::string& path, std::span<const
 
 // --- writer ---
 
+// The file is built in memory (HDF5's core driver, no backing store) and its image
+// written to the temporary by commit(), with our own checked writes. When HDF5 itself
+// wrote to a full disk, its failed close left the file in its tables and the library's
+// shutdown crashed on it (SIGSEGV in H5F__close_cb at exit, HDF5 1.10): a checkpoint
+// that could not be written took the failure report's exit code with it.
 Hdf5Writer::Hdf5Writer(fs::path file) : file_(std::move(file)), replacement_(file_) {
   quiet();
-  id_ = H5Fcreate(replacement_.temporary().c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
-  if (id_ < 0) fail(file_, "cannot create the temporary file " + replacement_.temporary().string());
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (fapl.get() < 0 || H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/0) < 0)
+    fail(file_, "cannot set up the in-memory file");
+  id_ = H5Fcreate(replacement_.temporary().c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get());
+  if (id_ < 0) fail(file_, "cannot create the in-memory file for " + replacement_.temporary().string());
 }
 
 Hdf5Writer::~Hdf5Writer() {
-  if (id_ >= 0) H5Fclose(id_);  // the AtomicReplacement then deletes the temporary
+  if (id_ >= 0) H5Fclose(id_);  // in memory: nothing to write; the AtomicReplacement deletes any temporary
 }
 
 void Hdf5Writer::group(const std::string& path) {
@@ -199,9 +211,27 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, c
 
 void Hdf5Writer::commit() {
   if (id_ < 0) throw std::logic_error(file_.string() + ": commit() twice");
-  const herr_t rc = H5Fclose(id_);
+  const hid_t id = id_;
   id_ = -1;
-  if (rc < 0) fail(file_, "cannot close the temporary file " + replacement_.temporary().string());
+  std::vector<char> image;
+  const bool flushed = H5Fflush(id, H5F_SCOPE_GLOBAL) >= 0;
+  const ssize_t size = flushed ? H5Fget_file_image(id, nullptr, 0) : -1;
+  if (size > 0) {
+    image.resize(std::size_t(size));
+    if (H5Fget_file_image(id, image.data(), image.size()) != size) image.clear();
+  }
+  H5Fclose(id);
+  if (image.empty()) fail(file_, "cannot take the image of the in-memory file");
+  std::FILE* f = std::fopen(replacement_.temporary().c_str(), "wb");
+  if (!f)
+    throw std::runtime_error(file_.string() + ": error: cannot create the temporary file " +
+                             replacement_.temporary().string() + " (" + std::strerror(errno) + ")");
+  const bool ok = std::fwrite(image.data(), 1, image.size(), f) == image.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed)
+    throw std::runtime_error(file_.string() + ": error: cannot write the temporary file " +
+                             replacement_.temporary().string() + " (" + std::strerror(ok ? errno : write_errno) + ")");
   replacement_.commit();
 }
 

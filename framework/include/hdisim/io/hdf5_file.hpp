@@ -32,7 +32,8 @@ struct Matrix {
 
 class Hdf5Writer {
  public:
-  // Opens a fresh temporary file next to `file`; nothing touches `file` until commit().
+  // Builds the file in memory; nothing touches `file` until commit(), which writes it
+  // to a temporary next to `file` and renames that over it.
   explicit Hdf5Writer(std::filesystem::path file);
   ~Hdf5Writer();  // without commit(): the temporary is deleted, `file` untouched
   Hdf5Writer(const Hdf5Writer&) = delete;
