@@ -171,6 +171,32 @@ TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
   fs::remove_all(dir);
 }
 
+// The asperity models' bound: a separation far below their fitted range (-15.7 sigma
+// here) describes merged asperities, which neither statistics has.
+TEST(Validity, AnAsperityContactPastItsSeparationBoundIsRefused) {
+  const fs::path dir = fresh("asperity");
+  const auto r = run({"pressure", kSeed, "--set", "attitude.fh_m=-1e-8", "--set", "contact.model=\"greenwood_williamson\"",
+                      "--set", "grid.nx=65", "--set", "grid.ny=65", "--set", "output.plots=false", "-o",
+                      (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.rfind("hdisim pressure: error: pressure: the contact is past what its model is valid for: [contact] "
+                        "greenwood_williamson: asperity separation (h - asperity_mean_height_m) / sigma -15.72 at x = "
+                        "0.8286 mm, y = -0.0457 mm is below -3, min_separation_sigma, below which nearly every summit is "
+                        "in contact and the asperities are no longer independent\n",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_EQ(hdisim::io::read_json(dir / "out" / "pressure_failure.json")["cause"].get<std::string>(),
+            "physically_invalid");
+  // Within it (1 nm above the disk) the solve is a result, without a word.
+  const auto ok = run({"pressure", kSeed, "--set", "attitude.fh_m=1e-9", "--set", "contact.model=\"greenwood_williamson\"",
+                       "--set", "grid.nx=65", "--set", "grid.ny=65", "--set", "output.plots=false", "-o",
+                       (dir / "ok").string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.err.find("[contact]"), std::string::npos) << ok.err;
+  fs::remove_all(dir);
+}
+
 // The warnings of the issue, each one line on stderr and in the result's `warnings`.
 void expect_warning(const std::string& err, const fs::path& result, const std::string& start) {
   const auto w = hdisim::io::read_json(result)["warnings"];
@@ -273,6 +299,16 @@ TEST(Validity, MessagesNameTheKeyWrittenAndPrintFiniteNumbers) {
                      " m with pitch 0 rad and roll 0 rad: the plane is at or below the disk everywhere (raise fh_m "
                      "or pitch_rad)\n");
   }
+  // dt_s against t_end_s at the one the user wrote last, with readable figures
+  // (std::to_string printed 0.000000 s).
+  const fs::path cfg_dir = fresh("times");
+  const fs::path cfg = write_config(cfg_dir);
+  auto t = run({"check", cfg.string(), "--set", "dynamics.t_end_s=1e-9"});
+  EXPECT_EQ(t.err, "--set dynamics.t_end_s=1e-9: error: [dynamics] t_end_s: expected at least dt_s (1e-07 s), got "
+                   "1e-09 s\n");
+  t = run({"check", cfg.string(), "--set", "dynamics.dt_s=1e-3"});
+  EXPECT_EQ(t.err, "--set dynamics.dt_s=1e-3: error: [dynamics] dt_s: expected at most t_end_s (0.0001 s), got 0.001 s\n");
+  fs::remove_all(cfg_dir);
   // Pitched up, a negative fh is a slider in contact: without a contact model the
   // pressure solve refuses it, naming where it is in the disk.
   const fs::path dir = fresh("messages");

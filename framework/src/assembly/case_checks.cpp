@@ -203,7 +203,13 @@ void check_times(const RunConfig& config) {
   const Params& d = config.section("dynamics");
   const double dt = d.real("dt_s"), t_end = d.real("t_end_s");
   if (dt <= t_end) return;
-  if (config.origins.count("dynamics.dt_s") || !config.origins.count("dynamics.t_end_s"))
+  // The one written last: an override on the command line over the file, a key
+  // written over a default.
+  const auto written = [&](const char* key) { return config.origins.count(key) != 0; };
+  const auto overridden = [&](const char* key) { return written(key) && config.origin(key).text.rfind("--set", 0) == 0; };
+  const bool blame_t_end = written("dynamics.t_end_s") &&
+                           (!written("dynamics.dt_s") || (overridden("dynamics.t_end_s") && !overridden("dynamics.dt_s")));
+  if (!blame_t_end)
     fail_at(config, "dynamics.dt_s",
             "[dynamics] dt_s: expected at most t_end_s (" + num(t_end) + " s), got " + num(dt) + " s");
   fail_at(config, "dynamics.t_end_s",
