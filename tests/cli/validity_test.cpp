@@ -152,7 +152,7 @@ TEST(Validity, ARunOverABumpWithoutContactStopsWhereTheSliderMeetsIt) {
 }
 
 // With a contact model the same bump is an interference of hundreds of nanometres, past
-// what the elastic model is valid for (0.5 % of the patch): the run stops there.
+// what the elastic model is valid for (0.5 % of the contact's size): the run stops there.
 TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
   const fs::path dir = fresh("bump_contact"), out = dir / "out";
   std::vector<std::string> args{"run", write_config(dir).string(), "-o", out.string(), "--set",
@@ -163,8 +163,8 @@ TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
   EXPECT_TRUE(std::regex_search(
       r.err, std::regex("hdisim run: error: run: the contact is past what its model is valid for at t = 8\\.9\\de-05 s: "
                         "\\[contact\\] influence_coefficient: elastic approach \\(interference of the undeformed "
-                        "surfaces\\) 2\\.\\d+e-07 m at x = 0\\.0\\d+ mm, y = -0\\.\\d+ mm is above 2\\.\\d+e-07 m, "
-                        "max_approach_over_patch x the contact patch's smaller side")))
+                        "surfaces\\) 2\\.\\d+e-07 m at x = 0\\.0\\d+ mm, y = -0\\.\\d+ mm is above 1\\.\\d+e-07 m, "
+                        "max_approach_over_patch x the contact patch's size")))
       << r.err;
   EXPECT_NE(r.err.find("cause: the disk profile's height there"), std::string::npos) << r.err;
   expect_stopped_invalid(out, 850, 950);
@@ -208,16 +208,46 @@ void expect_warning(const std::string& err, const fs::path& result, const std::s
 }
 
 TEST(Validity, ContactPressureAboveTheHardnessIsAWarning) {
-  // The seed slider rolled 7 mrad into the disk (257^2): 10.33 GPa at its corner.
+  // The seed slider flying in contact (129^2): 15.58 MPa at the trailing pad, against
+  // a hardness set below it (the default 10 GPa is not reached within the model's
+  // validity on this slider: the pressure is a strain of E* times it).
   const fs::path dir = fresh("hardness");
-  const auto r = run({"pressure", kSeed, "--set", "attitude.roll_rad=0.007", "--set", "output.plots=false", "-o",
-                      (dir / "out").string()});
+  const std::vector<std::string> args{"steady", kSeed, "--set", "grid.nx=129", "--set", "grid.ny=129", "--set",
+                                      "output.plots=false", "--set", "contact.influence_coefficient.hardness_Pa=1e7"};
+  auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), more.begin(), more.end());
+    return run(a);
+  };
+  const auto r = with({"-o", (dir / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_warning(r.err, dir / "out" / "pressure.json",
-                 "[contact] influence_coefficient: elastic contact pressure 1.033e+10 Pa at x = 0.6389 mm, y = 0.3089 "
-                 "mm is above 1e+10 Pa, the hardness (hardness_Pa): the surfaces would yield");
-  // The issue's 10 mrad (12.99 GPa, reported without a word) is an interference of
-  // 2.9 um, past the model's validity: refused, with the hardness warning beside it.
+  expect_warning(r.err, dir / "out" / "steady.json",
+                 "[contact] influence_coefficient: elastic contact pressure 1.558e+07 Pa at x = ");
+  EXPECT_NE(r.err.find(" is above 1e+07 Pa, the hardness (hardness_Pa): the surfaces would yield\n"), std::string::npos)
+      << r.err;
+  // Past max_pressure_over_hardness times the hardness it is no answer.
+  const auto hard = with({"--set", "contact.influence_coefficient.max_pressure_over_hardness=1.2", "-o",
+                          (dir / "hard").string()});
+  EXPECT_EQ(hard.exit_code, 1);
+  EXPECT_NE(hard.err.find("steady: the contact is past what its model is valid for: [contact] influence_coefficient: "
+                          "elastic contact pressure 1.558e+07 Pa at x = "),
+            std::string::npos)
+      << hard.err;
+  EXPECT_NE(hard.err.find(" is above 1.2e+07 Pa, max_pressure_over_hardness x hardness_Pa, past which the elastic answer "
+                          "has no meaning"),
+            std::string::npos)
+      << hard.err;
+  EXPECT_EQ(hdisim::io::read_json(dir / "hard" / "steady_failure.json")["cause"].get<std::string>(),
+            "physically_invalid");
+  EXPECT_FALSE(fs::exists(dir / "hard" / "steady.json"));
+  fs::remove_all(dir);
+}
+
+// The issue's slider rolled 10 mrad into the disk, whose 12.9 GPa was reported without a
+// word: an interference of 2.9 um, a strain of 1 % (against the contact's size), past
+// the elastic model's validity. Refused, with the hardness warning beside it.
+TEST(Validity, AContactPastTheElasticModelsValidityIsRefused) {
+  const fs::path dir = fresh("roll");
   const auto bad = run({"pressure", kSeed, "--set", "attitude.roll_rad=0.01", "--set", "output.plots=false", "-o",
                         (dir / "bad").string()});
   EXPECT_EQ(bad.exit_code, 1);
@@ -227,23 +257,14 @@ TEST(Validity, ContactPressureAboveTheHardnessIsAWarning) {
       << bad.err;
   EXPECT_NE(bad.err.find("hdisim pressure: error: pressure: the contact is past what its model is valid for: [contact] "
                          "influence_coefficient: elastic approach (interference of the undeformed surfaces) 2.916e-06 m "
-                         "at x = 0.6389 mm, y = 0.3086 mm is above 2.204e-06 m, max_approach_over_patch x the contact "
-                         "patch's smaller side (0.0004408 m)"),
+                         "at x = 0.6389 mm, y = 0.3086 mm is above 1.476e-06 m, max_approach_over_patch x the contact "
+                         "patch's size, the square root of its real area (0.0002952 m)"),
             std::string::npos)
       << bad.err;
   const auto f = hdisim::io::read_json(dir / "bad" / "pressure_failure.json");
   EXPECT_EQ(f["cause"].get<std::string>(), "physically_invalid");
   EXPECT_EQ(f["diagnostics"]["warnings"].size(), 1u);
   EXPECT_FALSE(fs::exists(dir / "bad" / "pressure.json"));
-  // Past max_pressure_over_hardness times the hardness it is no answer either.
-  const auto hard = run({"pressure", kSeed, "--set", "attitude.roll_rad=0.007", "--set", "output.plots=false", "--set",
-                         "contact.influence_coefficient.max_pressure_over_hardness=1.02", "-o", (dir / "hard").string()});
-  EXPECT_EQ(hard.exit_code, 1);
-  EXPECT_NE(hard.err.find("pressure: the contact is past what its model is valid for: [contact] influence_coefficient: "
-                          "elastic contact pressure 1.033e+10 Pa at x = 0.6389 mm, y = 0.3089 mm is above 1.02e+10 Pa, "
-                          "max_pressure_over_hardness x hardness_Pa, past which the elastic answer has no meaning"),
-            std::string::npos)
-      << hard.err;
   fs::remove_all(dir);
 }
 

@@ -92,8 +92,9 @@ class InfluenceCoefficient final : public InfluenceCoefficientContact {
         .min(1.0);
     p.real("max_approach_over_patch", 0.005, "1",
            "Validity bound: an interference of the undeformed surfaces above this fraction of the contact patch's "
-           "smaller side stops a run and fails a pressure or steady solve: a strain of about that much (0.5 %, "
-           "near the yield strain of glass and DLC, hardness over modulus) is past linear elasticity")
+           "size (the square root of its real area) stops a run and fails a pressure or steady solve: a strain of "
+           "about that much (0.5 %, near the yield strain of glass and DLC, hardness over modulus) is past linear "
+           "elasticity")
         .positive();
     return p;
   }

@@ -255,15 +255,19 @@ void InfluenceCoefficientContact::check_range(ContactReport& r) const {
     centre(peak, e.x_m, e.y_m);
     r.out_of_range.push_back(std::move(e));
   }
-  // The rigid interference of the deepest cell against the half-space's extent.
-  const double approach = -gap_cells_[deepest], side = std::min(double(l.nx) * l.dx_m, double(l.ny) * l.dy_m);
-  if (approach > o_.max_approach_over_patch * side) {
-    char side_text[32];
-    std::snprintf(side_text, sizeof side_text, "%.4g", side);
+  // The rigid interference of the deepest cell against the size of the contact, the
+  // square root of its real area: their ratio is the strain's scale (a Hertzian
+  // contact's approach over its radius is its radius over the sphere's, about the
+  // mean strain). The computational patch's size would say nothing: it grows with
+  // wherever contact is possible.
+  const double approach = -gap_cells_[deepest], size = std::sqrt(r.real_area_m2);
+  if (approach > 0 && size > 0 && approach > o_.max_approach_over_patch * size) {
+    char size_text[32];
+    std::snprintf(size_text, sizeof size_text, "%.4g", size);
     OutOfRange e{"elastic approach (interference of the undeformed surfaces)", "m", approach,
-                 o_.max_approach_over_patch * side,
-                 std::string("max_approach_over_patch x the contact patch's smaller side (") + side_text +
-                     " m): strains beyond linear elasticity",
+                 o_.max_approach_over_patch * size,
+                 std::string("max_approach_over_patch x the contact patch's size, the square root of its real area (") +
+                     size_text + " m): strains beyond linear elasticity",
                  0, 0, true};
     centre(deepest, e.x_m, e.y_m);
     r.out_of_range.push_back(std::move(e));
