@@ -1,6 +1,7 @@
 // A whole dynamic run: the initial state (steady flying attitude plus offsets, or a
 // given attitude), the time loop, history.csv as it goes, checkpoints, interruption,
-// divergence and physically invalid states (validity.hpp), the models' range warnings. The CLI's `hdisim run` and any other driver call run_dynamics().
+// divergence and physically invalid states (validity.hpp), the models' range
+// warnings. The CLI's `hdisim run` and any other driver call run_dynamics().
 #pragma once
 
 #include <atomic>
