@@ -112,51 +112,62 @@ TEST(StudySlurm, ACaseCancelledMidRunIsRedoneByTheRerun) {
     GTEST_SKIP() << "NOT RUN: " << tool << " is not installed (tools/bootstrap.sh installs slurm-wlm, munge and snakemake)";
 
   const fs::path dir = fresh_dir("slurm_cancel");
-  Cluster cluster(dir / "cluster");
-  std::string log;
-  ASSERT_TRUE(cluster.start(log)) << "the single-node cluster did not start:\n" << log;
-  const std::map<std::string, std::string> env{{"SLURM_CONF", cluster.conf().string()}};
-  const fs::path study = study_test::three_case_study(dir), out = dir / "out";
-  const std::vector<std::string> args{"study", study.string(), "-o", out.string(), "--slurm"};
-  const std::vector<std::string> ids{"pad_100um", "pad_80um", "pad_60um"};
-
-  std::string cancelled;
+  std::vector<pid_t> daemons;
+  // The cluster stops when this block ends, before its folder (and pid files) go.
   {
-    study_test::Process first(HDISIM_CLI, args, dir / "first.log", env);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
-    while (cancelled.empty() && first.running() && std::chrono::steady_clock::now() < deadline) {
-      for (const auto& id : ids)
-        if (slurp(out / "cases" / id / "status").rfind("running", 0) == 0) {
-          // The job of this case: its name is Snakemake's, so cancel by the case's
-          // running state: every job running now (one case per job).
-          const std::string cmd = "SLURM_CONF='" + cluster.conf().string() +
-                                  "' scancel --state=RUNNING --user=\"$(id -un)\" >/dev/null 2>&1";
-          if (std::system(cmd.c_str()) == 0) cancelled = id;
-          break;
-        }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ASSERT_FALSE(cancelled.empty()) << "never saw a case running:\n" << first.output();
-    EXPECT_EQ(first.wait(300), 1);
-    const std::string first_out = first.output();
-    EXPECT_NE(first_out.find("hdisim study: error: "), std::string::npos) << first_out;
-    EXPECT_FALSE(fs::exists(out / "cases" / cancelled / "steady.json")) << first_out;
-  }
-  std::map<std::string, std::string> kept;
-  for (const auto& id : ids)
-    if (fs::exists(out / "cases" / id / "steady.json")) kept[id] = slurp(out / "cases" / id / "steady.json");
+    Cluster cluster(dir / "cluster");
+    std::string log;
+    ASSERT_TRUE(cluster.start(log)) << "the single-node cluster did not start:\n" << log;
+    for (const char* f : {"slurmctld.pid", "slurmd.pid", "munge-socket/munged.pid"})
+      daemons.push_back(pid_in(cluster.dir() / f));
+    const std::map<std::string, std::string> env{{"SLURM_CONF", cluster.conf().string()}};
+    const fs::path study = study_test::three_case_study(dir), out = dir / "out";
+    const std::vector<std::string> args{"study", study.string(), "-o", out.string(), "--slurm"};
+    const std::vector<std::string> ids{"pad_100um", "pad_80um", "pad_60um"};
 
-  // The same command again does what is missing, the cancelled case among it.
-  const auto second = study_test::hdisim(args, dir / "second.log", 300, env);
-  ASSERT_EQ(second.exit_code, 0) << second.out << "\nsnakemake.log:\n" << slurp(out / "snakemake.log");
-  EXPECT_NE(second.out.find("3 of 3 cases done, 0 running, 0 failed"), std::string::npos) << second.out;
-  const std::string engine_log = slurp(out / "snakemake.log");
-  EXPECT_NE(engine_log.find("case=" + cancelled), std::string::npos) << engine_log;
-  for (const auto& [id, json] : kept) {
-    EXPECT_EQ(engine_log.find("case=" + id), std::string::npos) << id << " was run again";
-    EXPECT_EQ(slurp(out / "cases" / id / "steady.json"), json) << id;
+    std::string cancelled;
+    {
+      study_test::Process first(HDISIM_CLI, args, dir / "first.log", env);
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+      while (cancelled.empty() && first.running() && std::chrono::steady_clock::now() < deadline) {
+        for (const auto& id : ids)
+          if (slurp(out / "cases" / id / "status").rfind("running", 0) == 0) {
+            // The job of this case: its name is Snakemake's, so cancel by the case's
+            // running state: every job running now (one case per job).
+            const std::string cmd = "SLURM_CONF='" + cluster.conf().string() +
+                                    "' scancel --state=RUNNING --user=\"$(id -un)\" >/dev/null 2>&1";
+            if (std::system(cmd.c_str()) == 0) cancelled = id;
+            break;
+          }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      ASSERT_FALSE(cancelled.empty()) << "never saw a case running:\n" << first.output();
+      EXPECT_EQ(first.wait(300), 1);
+      const std::string first_out = first.output();
+      EXPECT_NE(first_out.find("hdisim study: error: "), std::string::npos) << first_out;
+      EXPECT_FALSE(fs::exists(out / "cases" / cancelled / "steady.json")) << first_out;
+    }
+    std::map<std::string, std::string> kept;
+    for (const auto& id : ids)
+      if (fs::exists(out / "cases" / id / "steady.json")) kept[id] = slurp(out / "cases" / id / "steady.json");
+
+    // The same command again does what is missing, the cancelled case among it.
+    const auto second = study_test::hdisim(args, dir / "second.log", 300, env);
+    ASSERT_EQ(second.exit_code, 0) << second.out << "\nsnakemake.log:\n" << slurp(out / "snakemake.log");
+    EXPECT_NE(second.out.find("3 of 3 cases done, 0 running, 0 failed"), std::string::npos) << second.out;
+    const std::string engine_log = slurp(out / "snakemake.log");
+    EXPECT_NE(engine_log.find("case=" + cancelled), std::string::npos) << engine_log;
+    for (const auto& [id, json] : kept) {
+      EXPECT_EQ(engine_log.find("case=" + id), std::string::npos) << id << " was run again";
+      EXPECT_EQ(slurp(out / "cases" / id / "steady.json"), json) << id;
+    }
+    study_test::expect_three_case_results(out / "results.csv");
   }
-  study_test::expect_three_case_results(out / "results.csv");
+  for (pid_t pid : daemons) {
+    if (pid > 0) {
+      EXPECT_NE(::kill(pid, 0), 0) << "daemon " << pid << " still running";
+    }
+  }
   fs::remove_all(dir);
 }
 
