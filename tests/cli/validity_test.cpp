@@ -164,7 +164,7 @@ TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
       r.err, std::regex("hdisim run: error: run: the contact is past what its model is valid for at t = 8\\.9\\de-05 s: "
                         "\\[contact\\] influence_coefficient: elastic approach \\(interference of the undeformed "
                         "surfaces\\) 2\\.\\d+e-07 m at x = 0\\.0\\d+ mm, y = -0\\.\\d+ mm is above 1\\.\\d+e-07 m, "
-                        "max_approach_over_patch x the contact patch's size")))
+                        "max_approach_over_contact_size x the contact patch's size")))
       << r.err;
   EXPECT_NE(r.err.find("cause: the disk profile's height there"), std::string::npos) << r.err;
   expect_stopped_invalid(out, 850, 950);
@@ -257,7 +257,7 @@ TEST(Validity, AContactPastTheElasticModelsValidityIsRefused) {
       << bad.err;
   EXPECT_NE(bad.err.find("hdisim pressure: error: pressure: the contact is past what its model is valid for: [contact] "
                          "influence_coefficient: elastic approach (interference of the undeformed surfaces) 2.916e-06 m "
-                         "at x = 0.6389 mm, y = 0.3086 mm is above 1.476e-06 m, max_approach_over_patch x the contact "
+                         "at x = 0.6389 mm, y = 0.3086 mm is above 1.476e-06 m, max_approach_over_contact_size x the contact "
                          "patch's size, the square root of its real area (0.0002952 m)"),
             std::string::npos)
       << bad.err;

@@ -31,7 +31,7 @@ ModelOptions options(const hdisim::Params& p) {
   o.fft_threads = int(p.integer("fft_threads"));
   o.hardness_Pa = p.real("hardness_Pa");
   o.max_pressure_over_hardness = p.real("max_pressure_over_hardness");
-  o.max_approach_over_patch = p.real("max_approach_over_patch");
+  o.max_approach_over_contact_size = p.real("max_approach_over_contact_size");
   return o;
 }
 
@@ -90,7 +90,7 @@ class InfluenceCoefficient final : public InfluenceCoefficientContact {
            "or steady solve (a fully plastic contact carries at most the hardness: the elastic answer is then "
            "that many times off)")
         .min(1.0);
-    p.real("max_approach_over_patch", 0.005, "1",
+    p.real("max_approach_over_contact_size", 0.005, "1",
            "Validity bound: an interference of the undeformed surfaces above this fraction of the contact patch's "
            "size (the square root of its real area) stops a run and fails a pressure or steady solve: a strain of "
            "about that much (0.5 %, near the yield strain of glass and DLC, hardness over modulus) is past linear "

@@ -261,12 +261,12 @@ void InfluenceCoefficientContact::check_range(ContactReport& r) const {
   // mean strain). The computational patch's size would say nothing: it grows with
   // wherever contact is possible.
   const double approach = -gap_cells_[deepest], size = std::sqrt(r.real_area_m2);
-  if (approach > 0 && size > 0 && approach > o_.max_approach_over_patch * size) {
+  if (approach > 0 && size > 0 && approach > o_.max_approach_over_contact_size * size) {
     char size_text[32];
     std::snprintf(size_text, sizeof size_text, "%.4g", size);
     OutOfRange e{"elastic approach (interference of the undeformed surfaces)", "m", approach,
-                 o_.max_approach_over_patch * size,
-                 std::string("max_approach_over_patch x the contact patch's size, the square root of its real area (") +
+                 o_.max_approach_over_contact_size * size,
+                 std::string("max_approach_over_contact_size x the contact patch's size, the square root of its real area (") +
                      size_text + " m): strains beyond linear elasticity",
                  0, 0, true};
     centre(deepest, e.x_m, e.y_m);

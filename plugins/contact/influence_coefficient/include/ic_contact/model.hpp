@@ -37,12 +37,12 @@ struct ModelOptions {
   int fft_threads = 1;
   // The model's range (docs/physics/contact.md, "Validity"): an elastic pressure above
   // the hardness is a warning (the surfaces would yield); above max_pressure_over_hardness
-  // times it, or an approach above max_approach_over_patch of the contact patch's size (the
+  // times it, or an approach above max_approach_over_contact_size of the contact patch's size (the
   // square root of its real area)
   // (strains beyond linear elasticity), the answer is not valid.
   double hardness_Pa = 10e9;
   double max_pressure_over_hardness = 3;
-  double max_approach_over_patch = 0.005;
+  double max_approach_over_contact_size = 0.005;
 };
 
 // Where the contact cells lie. On a uniform grid they are the nodes themselves
