@@ -243,5 +243,33 @@ TEST(Modes, EdgeLayerClusteringResolvesTheAirBearingModesDamping) {
   EXPECT_LT(bare.mode("roll").damping_ratio / fine.mode("roll").damping_ratio, 0.6);
 }
 
+// The system shall give the same modes for the same case every time, with the
+// solver's threads on: the film's factorisations once ran side by side and UMFPACK
+// from two threads gave run-to-run different factors (a basis of 251 to 457 vectors
+// where one thread takes 142, on this case).
+TEST(Modes, TheSameCaseGivesTheSameModes) {
+  PluginRegistry registry = builtin_registry();
+  const RunConfig config =
+      load_config(std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml",
+                  {"grid.nx=129", "grid.ny=129", "solver.threads=2", "output.plots=false"}, registry);
+  std::vector<ModesRun> runs;
+  for (int k = 0; k < 3; ++k) {
+    SliderCase c = make_case(config, registry, CaseUse::dynamic);
+    runs.push_back(run_modes(c, config));
+  }
+  for (const ModesRun& r : runs) {
+    std::printf("film model: %d shifts, basis %d\n", r.analysis.film_shifts, r.analysis.film_basis);
+    EXPECT_EQ(r.analysis.film_basis, runs[0].analysis.film_basis);
+    EXPECT_EQ(r.analysis.film_shifts, runs[0].analysis.film_shifts);
+    ASSERT_EQ(r.analysis.modes.size(), runs[0].analysis.modes.size());
+    for (std::size_t m = 0; m < r.analysis.modes.size(); ++m) {
+      EXPECT_EQ(r.analysis.modes[m].frequency_Hz, runs[0].analysis.modes[m].frequency_Hz);
+      EXPECT_EQ(r.analysis.modes[m].growth_rate_1_s, runs[0].analysis.modes[m].growth_rate_1_s);
+    }
+  }
+  // One thread's basis on this case: a handful of shifts, not the dozen of a bad factor.
+  EXPECT_LE(runs[0].analysis.film_shifts, 6);
+}
+
 }  // namespace
 }  // namespace hdisim

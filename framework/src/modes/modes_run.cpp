@@ -50,7 +50,6 @@ ModesRun run_modes(SliderCase& c, const RunConfig& config) {
   fo.f_min_Hz = r.options.f_min_Hz;
   fo.f_max_Hz = r.options.f_max_Hz;
   fo.tolerance = r.options.tolerance;
-  fo.threads = c.solver->options().threads;
   LinearSliderModel m = linearise(c, dyn, a, guess, fo);
   r.linearise_s = seconds_since(t0);
   r.analysis = analyse_modes(m, r.options, c.slider);

@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <atomic>
-#include <thread>
 
 #include <Eigen/Eigenvalues>
 
@@ -30,31 +28,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 namespace {
 
-// Runs work(k) for k in [0, m) on up to `threads` threads (0: one per core); the first
-// exception is rethrown.
-template <class F>
-void side_by_side(std::size_t m, int threads, const F& work) {
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t team = std::max<std::size_t>(1, std::min<std::size_t>(m, threads > 0 ? std::size_t(threads) : hw));
-  std::vector<std::exception_ptr> err(m);
-  std::atomic<std::size_t> next{0};
-  auto loop = [&] {
-    for (std::size_t k; (k = next++) < m;) {
-      try {
-        work(k);
-      } catch (...) {
-        err[k] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> th;
-  for (std::size_t t = 1; t < team; ++t) th.emplace_back(loop);
-  loop();
-  for (auto& t : th) t.join();
-  for (auto& e : err)
-    if (e) std::rethrow_exception(e);
-}
-
+// The factorisations and solves run one after another, not side by side: UMFPACK
+// called from two threads at once (it calls BLAS; Debian's OpenBLAS) gave factors
+// that differ from run to run. At 129^2 on the seed slider the basis then took 251 to
+// 457 vectors and 6 to 11 shifts where one thread always takes 142 and 5, in half the
+// time (tests/modes/modes_test.cpp, "TheSameCaseGivesTheSameModes").
 // Expansion points whose LU is kept (each ~75 MB at 257 x 257): the oldest beyond
 // this lose theirs and take no more coefficients.
 constexpr std::size_t kKeptFactors = 8;
@@ -69,10 +47,8 @@ void FilmResponse::Impl::add_shifts(const std::vector<cd>& s_new) {
     expansion.emplace_back();
     expansion.back().s = s;
   }
-  side_by_side(s_new.size(), opt.threads, [&](std::size_t k) {
-    Shift& e = expansion[first + k];
-    e.lu = std::make_unique<reynolds::ComplexFactor>(*symbolic, J, D, e.s);
-  });
+  for (std::size_t k = first; k < expansion.size(); ++k)
+    expansion[k].lu = std::make_unique<reynolds::ComplexFactor>(*symbolic, J, D, expansion[k].s);
   std::vector<std::size_t> fresh;
   for (std::size_t k = first; k < expansion.size(); ++k) fresh.push_back(k);
   wall_s += seconds_since(t0);
@@ -88,7 +64,7 @@ void FilmResponse::Impl::add_moments(const std::vector<std::size_t>& which, int 
   // Taylor coefficients of x(s) = -(J + sD)^-1 (Ra + sG) about s_k, with A = J + s_k D:
   //   A x_0 = -(Ra + s_k G),  A x_1 = -(G + D x_0),  A x_j = -D x_(j-1)  (j >= 2).
   std::vector<std::vector<Eigen::VectorXcd>> got(which.size());
-  side_by_side(which.size(), opt.threads, [&](std::size_t w) {
+  for (std::size_t w = 0; w < which.size(); ++w) {
     Shift& e = expansion[which[w]];
     std::vector<cd> b(n);
     for (int step = 0; step < more && e.moments < kMaxMoments; ++step, ++e.moments)
@@ -103,7 +79,7 @@ void FilmResponse::Impl::add_moments(const std::vector<std::size_t>& which, int 
         e.lu->solve(b, x);
         got[w].push_back(Eigen::Map<const Eigen::VectorXcd>(x.data(), Eigen::Index(n)));
       }
-  });
+  }
   std::vector<Eigen::VectorXd> vectors;
   for (std::size_t w = 0; w < which.size(); ++w)
     for (const auto& v : got[w]) {

@@ -28,7 +28,6 @@ struct FilmResponseOptions {
   double f_min_Hz = 1e3, f_max_Hz = 3e6;  // the band the reduced model must hold in
   double tolerance = 1e-6;   // relative residual of the reduced solutions in the full equations
   int max_shifts = 24;       // factorisations at most
-  int threads = 0;           // factorisations run side by side (0: one per core)
 };
 
 // d(load_N, mx_N_m, my_N_m, shear_fx_N, shear_fy_N, shear_mz_N_m)/d(fh_m, pitch_rad,
