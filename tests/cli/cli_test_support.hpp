@@ -32,6 +32,29 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+// The run tests' case: the micro-trailing-pad slider on 41^2 out of contact, steps of
+// 0.1 us from 1 nm above its steady attitude, with a little numerical damping (Newmark
+// gamma = 0.6: on 41^2 the film's heave damping is negative at its first air-bearing
+// mode, so with average acceleration that mode grows and the run's statistics depend on
+// round-off; docs/physics/dynamics.md, "Stability"). Written as dir/run.toml.
+inline std::filesystem::path write_run_config(const std::filesystem::path& dir, double t_end_s = 1e-4,
+                                              double checkpoint_every_s = 0.2, const std::string& extra = "") {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "run.toml";
+  std::ofstream(file) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"
+                      << "[grid]\nnx = 41\nny = 41\n[solver]\nspacing_floor_m = 0.05e-9\n"
+                      << "[attitude]\nfh_m = 15e-9\npitch_rad = 1.8e-4\n"
+                      << "[slip]\nmodel = \"fk_wu_bogy\"\n"
+                      << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
+                      << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
+                      << "[dynamics]\ndt_s = 1e-7\nt_end_s = " << t_end_s << "\nstart_fh_offset_m = 1e-9\n"
+                      << "integrator = \"newmark\"\nnewmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
+                      << "checkpoint_every_s = " << checkpoint_every_s << "\nprogress = false\n"
+                      << "[output]\nplots = false\n"
+                      << extra;
+  return file;
+}
+
 // `env` is prepended to the command ("HDISIM_PLUGIN_PATH=/x"); the default clears
 // $HDISIM_PLUGIN_PATH so the caller's environment cannot change the results.
 inline Result run(const std::vector<std::string>& args, const std::string& env = "HDISIM_PLUGIN_PATH=") {

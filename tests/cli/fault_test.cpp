@@ -31,23 +31,9 @@ namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
 
-// run_command_test's case (the femto slider on 41^2, 1000 steps of 0.1 us) with a
-// checkpoint at every restart point (every 100 steps).
-fs::path write_config(const fs::path& dir) {
-  fs::create_directories(dir);
-  const fs::path file = dir / "run.toml";
-  std::ofstream(file) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"
-                      << "[grid]\nnx = 41\nny = 41\n[solver]\nspacing_floor_m = 0.05e-9\n"
-                      << "[attitude]\nfh_m = 15e-9\npitch_rad = 1.8e-4\n"
-                      << "[slip]\nmodel = \"fk_wu_bogy\"\n"
-                      << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
-                      << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
-                      << "[dynamics]\ndt_s = 1e-7\nt_end_s = 1e-4\nstart_fh_offset_m = 1e-9\n"
-                      << "integrator = \"newmark\"\nnewmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
-                      << "checkpoint_every_s = 1e-6\nprogress = false\n"
-                      << "[output]\nplots = false\n";
-  return file;
-}
+// cli_test::write_run_config's case (1000 steps of 0.1 us) with a checkpoint at every
+// restart point (every 100 steps).
+fs::path write_config(const fs::path& dir) { return cli_test::write_run_config(dir, 1e-4, 1e-6); }
 
 fs::path fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("hdisim_fault_test_" + name + "_" + std::to_string(::getpid()));

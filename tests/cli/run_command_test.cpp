@@ -23,26 +23,9 @@ namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
 
-// The micro-trailing-pad slider on a coarse grid, 1000 steps of 0.1 us from 1 nm
-// above its steady attitude. With a little numerical damping (Newmark gamma = 0.6): on
-// 41^2 the film's heave damping is negative at its first air-bearing mode, so with
-// average acceleration that mode grows (docs/physics/dynamics.md, "Stability") and the
-// run's statistics depend on round-off and the coupling tolerance.
+// cli_test::write_run_config's case, 1000 steps of 0.1 us by default.
 fs::path write_config(const fs::path& dir, double t_end_s, const std::string& extra = "") {
-  fs::create_directories(dir);
-  const fs::path file = dir / "run.toml";
-  std::ofstream(file) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"
-                      << "[grid]\nnx = 41\nny = 41\n[solver]\nspacing_floor_m = 0.05e-9\n"
-                      << "[attitude]\nfh_m = 15e-9\npitch_rad = 1.8e-4\n"
-                      << "[slip]\nmodel = \"fk_wu_bogy\"\n"
-                      << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
-                      << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
-                      << "[dynamics]\ndt_s = 1e-7\nt_end_s = " << t_end_s << "\nstart_fh_offset_m = 1e-9\n"
-                      << "integrator = \"newmark\"\nnewmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
-                      << "checkpoint_every_s = 0.2\nprogress = false\n"
-                      << "[output]\nplots = false\n"
-                      << extra;
-  return file;
+  return cli_test::write_run_config(dir, t_end_s, 0.2, extra);
 }
 
 fs::path fresh(const std::string& name) {

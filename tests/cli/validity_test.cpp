@@ -29,22 +29,8 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-// run_command_test's case: the femto slider on 41^2 out of contact, 1000 steps of
-// 0.1 us from 1 nm above its steady attitude (about a second).
-fs::path write_config(const fs::path& dir) {
-  const fs::path file = dir / "run.toml";
-  std::ofstream(file) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"
-                      << "[grid]\nnx = 41\nny = 41\n[solver]\nspacing_floor_m = 0.05e-9\n"
-                      << "[attitude]\nfh_m = 15e-9\npitch_rad = 1.8e-4\n"
-                      << "[slip]\nmodel = \"fk_wu_bogy\"\n"
-                      << "[suspension]\nmodel = \"linear\"\npreload_N = 0.0147\nyaw_stiffness_N_m_rad = 5e-4\n"
-                      << "damping_x_N_s_m = 2e-3\ndamping_y_N_s_m = 2e-3\n"
-                      << "[dynamics]\ndt_s = 1e-7\nt_end_s = 1e-4\nstart_fh_offset_m = 1e-9\n"
-                      << "integrator = \"newmark\"\nnewmark_gamma = 0.6\nnewmark_beta = 0.3025\n"
-                      << "checkpoint_every_s = 0.2\nprogress = false\n"
-                      << "[output]\nplots = false\n";
-  return file;
-}
+// cli_test::write_run_config's case, 1000 steps of 0.1 us (about a second).
+fs::path write_config(const fs::path& dir) { return cli_test::write_run_config(dir); }
 
 // A disk track flat but for a bump `height_m` high from s = 3.0 to 3.2 mm, which
 // reaches the slider's leading edge after about 89 us at 24 m/s.

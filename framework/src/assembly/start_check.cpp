@@ -1,23 +1,13 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "hdisim/assembly/model_range.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/core/number_text.hpp"
 
 namespace hdisim {
-
-namespace {
-
-std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, f, a, b, c, d);
-  return buf;
-}
-
-}  // namespace
 
 RigidProbe probe_rigid(SliderCase& c, const Attitude& a, double t_s) {
   const Grid& g = c.grid();
@@ -71,11 +61,11 @@ void check_dynamic_start(const RunConfig& config, SliderCase& c) {
   if (c.disk_profile && p.z_disk_m > 0 && abs_height > 0) key = "disk_profile.model";
   else if (offset < 0) key = "dynamics.start_fh_offset_m";
   const Grid& g = c.grid();
-  const std::string at = fmt("the start (fh %.4g nm, pitch %.4g urad, roll %.4g urad) puts the ABS at x = %.4f mm, ",
+  const std::string at = format_numbers("the start (fh %.4g nm, pitch %.4g urad, roll %.4g urad) puts the ABS at x = %.4f mm, ",
                              a.fh_m * 1e9, a.pitch_rad * 1e6, a.roll_rad * 1e6, g.x_m[p.node % g.nx()] * 1e3) +
-                         fmt("y = %.4f mm %.4g nm", g.y_m[p.node / g.nx()] * 1e3, std::fabs(p.spacing_m) * 1e9) +
+                         format_numbers("y = %.4f mm %.4g nm", g.y_m[p.node / g.nx()] * 1e3, std::fabs(p.spacing_m) * 1e9) +
                          (p.spacing_m > 0 ? " above the disk" : " into the disk") +
-                         (c.disk_profile ? fmt(" (the disk profile is %.4g nm high there)", p.z_disk_m * 1e9)
+                         (c.disk_profile ? format_numbers(" (the disk profile is %.4g nm high there)", p.z_disk_m * 1e9)
                                          : std::string());
   const std::string section = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
   fail_at(config, key, "[" + section + "] " + name + ": expected a [dynamics] start = \"attitude\" above the disk; " +

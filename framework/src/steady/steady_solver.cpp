@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "hdisim/core/number_text.hpp"
+
 namespace hdisim {
 
 Point3 load_point(const StaticLoad& s, double length_m, double height_m) {
@@ -154,12 +156,6 @@ class SteadyRun {
   SurfaceForces* surface_;
 };
 
-std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
-  char buf[400];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
-  return buf;
-}
-
 }  // namespace
 
 SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial, const SteadyOptions& options) {
@@ -221,7 +217,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       out.history.push_back(rec);
       out.converged = done;
       if (!done)
-        out.failure = format("did not converge in %.0f attitude iterations (last scaled errors: force %.3g, "
+        out.failure = format_numbers("did not converge in %.0f attitude iterations (last scaled errors: force %.3g, "
                              "pitch moment %.3g, roll moment %.3g)",
                              options.max_iterations, cur.scaled[0], cur.scaled[1], cur.scaled[2]);
       break;
@@ -276,13 +272,13 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Js, Eigen::ComputeFullU);
       const Eigen::Vector3d sv = svd.singularValues();
       const double along = std::fabs(svd.matrixU().col(2).dot(rs)) / rs.norm();
-      out.failure = format("no equilibrium: the imbalance has a local minimum at fh = %.4g nm, pitch = %.4g urad, "
+      out.failure = format_numbers("no equilibrium: the imbalance has a local minimum at fh = %.4g nm, pitch = %.4g urad, "
                            "roll = %.4g urad (it fell by less than 10 %% in %.0f iterations of Newton and "
                            "Levenberg-Marquardt steps with the exact Jacobian)",
                            cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6, kFlat);
-      out.failure += format("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
+      out.failure += format_numbers("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
                             cur.scaled[1], cur.scaled[2]);
-      out.failure += format("; the scaled Jacobian's smallest singular value is %.2g of its largest and carries %.0f %% "
+      out.failure += format_numbers("; the scaled Jacobian's smallest singular value is %.2g of its largest and carries %.0f %% "
                             "of the imbalance",
                             sv[2] / sv[0], 100 * along);
       if (sv[2] < 1e-2 * sv[0] && along > 0.9)
@@ -354,7 +350,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     // limits allow: the air bearing (and contact, when on) cannot carry the load.
     driven_down = (cur.residual[0] < 0 && limited_down) ? driven_down + 1 : 0;
     if (!run.has_contact() && driven_down >= 8 && cur.min_spacing_m < 0.25e-9) {
-      out.failure = format("no equilibrium: the load capacity is below the preload; at a minimum spacing of "
+      out.failure = format_numbers("no equilibrium: the load capacity is below the preload; at a minimum spacing of "
                            "%.3g nm the air bearing carries %.4g N of the %.4g N preload",
                            best_upward_hmin * 1e9, best_upward_N, cur.suspension.preload_N);
       back_to_cur();
@@ -362,11 +358,11 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       break;
     }
     if (stalled >= options.stuck_iterations) {
-      out.failure = format("no equilibrium: the attitude iteration is stuck at fh = %.4g nm, pitch = %.4g urad, "
+      out.failure = format_numbers("no equilibrium: the attitude iteration is stuck at fh = %.4g nm, pitch = %.4g urad, "
                            "roll = %.4g urad for %.0f iterations (no step reduces the imbalance)",
                            cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6,
                            stalled);
-      out.failure += format("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
+      out.failure += format_numbers("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
                             cur.scaled[1], cur.scaled[2]);
       if (std::sqrt(cur.merit) < 1e-5)
         out.failure += " -- an imbalance at the level of the Reynolds solve's accuracy: loosen [steady] tolerance "
