@@ -10,7 +10,7 @@
 
 #include "cli_test_support.hpp"
 #include "cml_test_support.hpp"
-#include "hdisim/cli/cml_exchange.hpp"
+#include "hdisim/cml/cml_exchange.hpp"
 #include "hdisim/geometry/cml_rail.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 
@@ -72,8 +72,8 @@ void round_trip(const fs::path& run_file, const fs::path& rail_file) {
   const fs::path dir = fresh_dir("round_trip");
   const CmlImport first = cml_to_config(read_cml_run(run_file), read_cml_rail(rail_file), rail_file.string());
   const RunConfig cfg = test::imported_config(first, dir / "first.toml", reg);
-  const cli::CmlExport e = cli::cml_from_config(cfg, reg);
-  cli::write_cml_files(e, dir / "cml", false, {});
+  const CmlExport e = cml_from_config(cfg, reg);
+  write_cml_files(e, dir / "cml", false, {});
   const CmlImport second =
       cml_to_config(read_cml_run(dir / "cml" / "Run.dat"), read_cml_rail(dir / "cml" / "Rail.dat"), rail_file.string());
   auto a = flat(toml::parse(first.toml)), b = flat(toml::parse(second.toml));
@@ -107,7 +107,7 @@ TEST(CmlExport, ImportExportImportKeepsEveryValue) {
 TEST(CmlExport, RunValuesInCmlsUnits) {
   PluginRegistry reg = registry();
   const RunConfig cfg = load_config(kData / "femto_mtp_fk.toml", {}, reg);
-  const cli::CmlExport e = cli::cml_from_config(cfg, reg);
+  const CmlExport e = cml_from_config(cfg, reg);
   const CmlRun back = parse_cml_run(write_cml_run(e.run), "Run.dat");
   EXPECT_DOUBLE_EQ(back.f0_kg, 0.0147 / 9.81);
   EXPECT_EQ(back.rpms, (std::vector<double>{10000.0}));

@@ -14,7 +14,7 @@
 
 #include "cli_test_support.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/io/json.hpp"
 #include "hdisim/reynolds/bearing.hpp"
@@ -22,8 +22,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-using hdisim::cli::ResultDir;
-using hdisim::cli::RunFailure;
+using hdisim::ResultDir;
+using hdisim::RunFailure;
 using cli_test::run;
 using cli_test::slurp;
 

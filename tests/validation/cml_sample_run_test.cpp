@@ -8,7 +8,7 @@
 #include "../cli/cml_test_support.hpp"
 #include "../geometry/test_util.hpp"
 #include "cml_sample.hpp"
-#include "hdisim/cli/cml_exchange.hpp"
+#include "hdisim/cml/cml_exchange.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
@@ -154,7 +154,7 @@ TEST(CmlSample, ExportOfTheImportHasCmlsLayout) {
   PluginRegistry reg;
   reg.scan(HDISIM_PLUGIN_DIR);
   const RunConfig cfg = test::imported_config(imp, test::temp_path("sample/cml.toml"), reg);
-  const cli::CmlExport e = cli::cml_from_config(cfg, reg);
+  const CmlExport e = cml_from_config(cfg, reg);
   const std::string text = write_cml_run(e.run);
   // Line by line up to the Comments section, after the two free header lines.
   const std::string sample = test::read_file(run_file);

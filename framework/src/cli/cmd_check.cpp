@@ -3,7 +3,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/schema.hpp"
 

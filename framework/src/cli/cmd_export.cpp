@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "hdisim/cli/cli.hpp"
-#include "hdisim/cli/cml_exchange.hpp"
+#include "hdisim/cml/cml_exchange.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/core/slider.hpp"

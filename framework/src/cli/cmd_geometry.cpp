@@ -6,7 +6,7 @@
 #include "hdisim/assembly/case_checks.hpp"
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/core/slider.hpp"
 #include "hdisim/geometry/grid_builder.hpp"

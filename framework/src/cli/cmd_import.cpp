@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "hdisim/cli/cli.hpp"
-#include "hdisim/cli/cml_exchange.hpp"
+#include "hdisim/cml/cml_exchange.hpp"
 #include "hdisim/cli/command.hpp"
 #include "hdisim/cli/run_options.hpp"
 

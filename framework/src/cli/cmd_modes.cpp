@@ -2,7 +2,7 @@
 // a stability verdict, and the air film's dynamic coefficients (docs/physics/modes.md).
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/io/plot.hpp"
 #include "hdisim/modes/modes_run.hpp"

@@ -3,10 +3,10 @@
 #include <cstdio>
 
 #include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/cli/case_output.hpp"
+#include "hdisim/results/case_output.hpp"
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/io/json.hpp"
 

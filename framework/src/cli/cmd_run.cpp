@@ -12,7 +12,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/dynamics/history.hpp"

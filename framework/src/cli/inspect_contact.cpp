@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "hdisim/cli/contact_probe.hpp"
+#include "hdisim/loads/contact_probe.hpp"
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/io/field_csv.hpp"

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
 
 namespace hdisim::cli {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "hdisim/core/usage_error.hpp"
+
 namespace hdisim::cli {
 
 // Exit codes of every command: success, user error (bad config, unknown plugin, a
@@ -18,12 +20,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitError = 1;
 inline constexpr int kExitUsage = 2;
 
-// A malformed command line; the dispatcher prints it with a pointer to --help and
-// exits with kExitUsage.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A malformed command line (core/usage_error.hpp); the dispatcher prints it with a
+// pointer to --help and exits with kExitUsage.
+using hdisim::UsageError;
 
 struct Option {
   std::string name;        // long name without the dashes: "set" for --set

@@ -1,4 +1,4 @@
-#include "hdisim/cli/contact_probe.hpp"
+#include "hdisim/loads/contact_probe.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace hdisim::cli {
+namespace hdisim {
 
 namespace {
 
@@ -285,4 +285,4 @@ ContactProbe contact_at_load(ContactModel& model, const ContactSurface& surface,
   throw std::runtime_error("the search for the approach carrying " + num(load_N) + " N did not converge in 200 steps");
 }
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

@@ -12,10 +12,10 @@
 #include "hdisim/plugin/registry.hpp"
 #include "hdisim/steady/steady_solver.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 // "" when no input the config sets changes the imbalance by a tenth or more.
 std::string equilibrium_hint(const RunConfig& config, const PluginRegistry& registry, const Attitude& at,
                              const std::array<double, 3>& scaled_errors, const SteadyOptions& options);
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

@@ -1,4 +1,4 @@
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -12,14 +12,14 @@
 #include <new>
 #include <vector>
 
-#include "hdisim/cli/command.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/core/slider.hpp"
+#include "hdisim/core/usage_error.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 #include "hdisim/plugin/registry.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 namespace fs = std::filesystem;
 
@@ -141,7 +141,7 @@ void ResultDir::check_folder(const RunConfig& config) {
 
 ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origin)
     : dir_(dir.empty() ? fs::path(".") : std::move(dir)), origin_(origin), command_(std::move(command)) {
-  const auto refuse = [&](const std::string& why) { cli::refuse(origin, why); };
+  const auto refuse = [&](const std::string& why) { hdisim::refuse(origin, why); };
   refuse_non_folder(dir_, origin);
   std::error_code ec;
   fs::create_directories(dir_, ec);
@@ -165,7 +165,7 @@ void ResultDir::lock() {
   const fs::path file = dir_ / (".hdisim_" + command_ + ".lock");
   lock_fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
-    cli::refuse(origin_, "cannot write in the output folder '" + dir_.string() + "': " + std::strerror(errno));
+    refuse(origin_, "cannot write in the output folder '" + dir_.string() + "': " + std::strerror(errno));
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     char holder[32] = {};
@@ -175,8 +175,8 @@ void ResultDir::lock() {
     ::close(lock_fd_);
     lock_fd_ = -1;
     if (err != EWOULDBLOCK)
-      cli::refuse(origin_, "cannot lock the output folder '" + dir_.string() + "': " + std::strerror(err));
-    cli::refuse(origin_, "'" + dir_.string() + "' is in use by another `hdisim " + command_ + "`" +
+      refuse(origin_, "cannot lock the output folder '" + dir_.string() + "': " + std::strerror(err));
+    refuse(origin_, "'" + dir_.string() + "' is in use by another `hdisim " + command_ + "`" +
                              (pid.empty() ? "" : " (process " + pid + ")") +
                              ", which writes its files there as it goes; wait for it to end, or give another "
                              "folder (-o)");
@@ -300,4 +300,4 @@ std::string ResultDir::fail(const std::exception* e) {
   }
 }
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

@@ -9,7 +9,7 @@
 #include "hdisim/contact_model.hpp"
 #include "hdisim/core/grid.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 // A surface file (CSV, header x_m,y_m,gap_m in any column order, rows in any order,
 // '#' lines and blank lines ignored): the separation of the undeformed surfaces at
@@ -42,4 +42,4 @@ ContactProbe contact_at_approach(ContactModel& model, const ContactSurface& surf
 // converge at some approach, or the load cannot be reached.
 ContactProbe contact_at_load(ContactModel& model, const ContactSurface& surface, double load_N);
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

@@ -14,7 +14,7 @@
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/plugin/registry.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 // Reads RUN and RAIL, translates them, validates the config against every declaration
 // and plugin (as `check`), and writes it. A value hdisim refuses is reported as a
@@ -48,4 +48,4 @@ CmlExport cml_from_config(const RunConfig& config, const PluginRegistry& registr
 std::vector<std::filesystem::path> write_cml_files(const CmlExport& e, const std::filesystem::path& dir, bool force,
                                                    const std::vector<std::filesystem::path>& inputs);
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

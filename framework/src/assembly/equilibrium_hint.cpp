@@ -1,4 +1,4 @@
-#include "hdisim/cli/equilibrium_hint.hpp"
+#include "hdisim/assembly/equilibrium_hint.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/schema.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 namespace {
 
@@ -99,4 +99,4 @@ std::string equilibrium_hint(const RunConfig& config, const PluginRegistry& regi
   return hint;
 }
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

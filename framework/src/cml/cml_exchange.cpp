@@ -1,4 +1,4 @@
-#include "hdisim/cli/cml_exchange.hpp"
+#include "hdisim/cml/cml_exchange.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@
 #include "hdisim/slip_model.hpp"
 #include "hdisim/suspension_model.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 namespace fs = std::filesystem;
 
@@ -344,4 +344,4 @@ std::vector<fs::path> write_cml_files(const CmlExport& e, const fs::path& dir, b
   return {rail, run};
 }
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

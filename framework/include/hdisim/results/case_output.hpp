@@ -9,7 +9,7 @@
 #include "hdisim/io/json.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 // OUTPUT/<stem>_fields.csv (x_m, y_m, p_Pa, p_gauge_Pa, h_m, depth_m, shear_x_Pa,
 // shear_y_Pa, and contact_Pa, adhesion_Pa, friction_x_Pa, friction_y_Pa when that
@@ -33,4 +33,4 @@ std::string surface_summary(const SliderCase& c, const SurfaceLoads& s);
 std::vector<std::string> range_warnings(const SliderCase& c, const BearingSolution& s, const SurfaceLoads& sl,
                                         const std::string& command);
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

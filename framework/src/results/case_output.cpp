@@ -1,14 +1,14 @@
-#include "hdisim/cli/case_output.hpp"
+#include "hdisim/results/case_output.hpp"
 
 #include <cstdio>
 #include <iostream>
 
 #include "hdisim/assembly/model_range.hpp"
-#include "hdisim/cli/result_dir.hpp"
+#include "hdisim/results/result_dir.hpp"
 #include "hdisim/io/field_csv.hpp"
 #include "hdisim/io/plot.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 void write_case_fields(const std::filesystem::path& dir, const std::string& stem, const SliderCase& c,
                        const BearingSolution& s) {
@@ -114,4 +114,4 @@ std::vector<std::string> range_warnings(const SliderCase& c, const BearingSoluti
   return lines;
 }
 
-}  // namespace hdisim::cli
+}  // namespace hdisim

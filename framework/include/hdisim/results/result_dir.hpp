@@ -35,7 +35,7 @@
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/io/json.hpp"
 
-namespace hdisim::cli {
+namespace hdisim {
 
 // A failure a command diagnosed itself (no equilibrium, an iteration cap): `cause`
 // is a short word for the failure report ("steady_not_converged"), `diagnostics` the
@@ -126,4 +126,4 @@ class ResultDir {
   bool keep_earlier_ = false;
 };
 
-}  // namespace hdisim::cli
+}  // namespace hdisim
