@@ -21,75 +21,14 @@
 #include <vector>
 
 #include "linear_solver.hpp"
+#include "multigrid_levels.hpp"
 #include "parallel.hpp"
 
 namespace hdisim::reynolds {
 
 namespace {
 
-using Index = std::int32_t;
-
-template <class V>
-void fit(V& v, std::size_t n) {
-  if (v.size() != n) v.resize(n);
-}
-
-// Compressed rows, each with the couplings to lower-numbered nodes first (up to
-// mid[i]): a forward sweep from zero reads only those, and the residual it leaves
-// only the others.
-struct Csr {
-  BigVector<Index> ptr, mid, col;
-  BigVector<double> val, diag;
-  std::size_t size() const { return diag.size(); }
-  void apply(const double* x, double* y) const {
-    const std::size_t n = size();
-    for (std::size_t i = 0; i < n; ++i) {
-      double s = diag[i] * x[i];
-      for (Index q = ptr[i]; q < ptr[i + 1]; ++q) s += val[q] * x[col[q]];
-      y[i] = s;
-    }
-  }
-};
-
-// The finest operator's couplings in single precision for the smoother and the
-// restriction: those passes stream the matrix from memory on large grids, and the
-// preconditioner does not need 16 digits (FGMRES applies the exact operator).
-struct Smoother5 {
-  std::size_t n1 = 0, n2 = 0;
-  BigVector<float> W, E, S, N, id;
-  void assign(const Stencil5& A) {
-    n1 = A.n1;
-    n2 = A.n2;
-    const std::size_t n = A.size();
-    for (auto* v : {&W, &E, &S, &N, &id}) fit(*v, n);
-    for (std::size_t k = 0; k < n; ++k) {
-      W[k] = static_cast<float>(A.W[k]);
-      E[k] = static_cast<float>(A.E[k]);
-      S[k] = static_cast<float>(A.S[k]);
-      N[k] = static_cast<float>(A.N[k]);
-      id[k] = static_cast<float>(1.0 / A.C[k]);
-    }
-  }
-};
-
-struct MgLevel {
-  // Level 0 reads the caller's five-point operator; coarser levels own a Csr.
-  const Stencil5* A5 = nullptr;
-  Csr A;
-  BigVector<Index> bx, by;  // box coordinates of each node (its group at the next level)
-  BigVector<Index> agg;     // aggregate (node of the next level) of each node
-  // Right-hand side, solution and K-cycle vectors (coarse levels only).
-  BigVector<double> x, b, v1, w1, v2, r2;
-  BigVector<double> inv_diag;  // the smoother divides on its critical path otherwise
-  std::size_t n = 0;
-
-  void apply(const double* x_, double* y) const {
-    if (A5)
-      A5->apply({x_, n}, {y, n});
-    else
-      A.apply(x_, y);
-  }
-};
+using namespace multigrid_detail;
 
 // The Krylov vector work, on the team when there is one. Sums are over fixed blocks
 // added in order, so they do not depend on the team size.
@@ -187,10 +126,10 @@ class MultigridSolver final : public LinearSolver {
         if (nlev_ == levels_.size()) levels_.emplace_back();
         MgLevel& f = levels_[nlev_ - 1];
         MgLevel& c = levels_[nlev_];
-        aggregate(f, c);
+        coarsening_.aggregate(f, c);
         // Coarsening that stalls (everything split) would only add cost.
         if (c.n * 10 > f.n * 9) break;
-        galerkin(f, c);
+        coarsening_.galerkin(f, c, weights_);
         set_inv_diag(c);
         for (auto* v : {&c.x, &c.b, &c.v1, &c.w1, &c.v2, &c.r2}) fit(*v, c.n);
         ++nlev_;
@@ -198,7 +137,7 @@ class MultigridSolver final : public LinearSolver {
       structured_ = true;
     } else {
       for (std::size_t l = 1; l < nlev_; ++l) {
-        galerkin(levels_[l - 1], levels_[l]);
+        coarsening_.galerkin(levels_[l - 1], levels_[l], weights_);
         set_inv_diag(levels_[l]);
       }
     }
@@ -231,162 +170,6 @@ class MultigridSolver final : public LinearSolver {
   int levels() const { return static_cast<int>(nlev_); }
 
  private:
-  // Entries of row i of level f: calls fn(j, a_ij) for each off-diagonal.
-  template <class Fn>
-  void row(const MgLevel& f, std::size_t i, Fn&& fn) const {
-    if (f.A5) {
-      const Stencil5& A = *f.A5;
-      const std::size_t a = i % A.n1, b = i / A.n1;
-      if (a > 0) fn(i - 1, A.W[i]);
-      if (a + 1 < A.n1) fn(i + 1, A.E[i]);
-      if (b > 0) fn(i - A.n1, A.S[i]);
-      if (b + 1 < A.n2) fn(i + A.n1, A.N[i]);
-    } else {
-      for (Index q = f.A.ptr[i]; q < f.A.ptr[i + 1]; ++q) fn(static_cast<std::size_t>(f.A.col[q]), f.A.val[q]);
-    }
-  }
-  double diag(const MgLevel& f, std::size_t i) const { return f.A5 ? f.A5->C[i] : f.A.diag[i]; }
-  double entry(const MgLevel& f, std::size_t i, std::size_t j) const {
-    double v = 0;
-    row(f, i, [&](std::size_t k, double a) {
-      if (k == j) v += a;
-    });
-    return v;
-  }
-
-  // Groups of nodes sharing a box of boxes, split into connected parts under strong
-  // couplings. Strength is symmetric, -(a_ij + a_ji) / (2 sqrt(a_ii a_jj)), and a
-  // coupling is strong when it is at least beta times the strongest of both ends.
-  void aggregate(MgLevel& f, MgLevel& c) {
-    const std::size_t n = f.n;
-    fit(f.agg, n);
-    fit(smax_, n);
-    fit(parent_, n);
-    for (std::size_t i = 0; i < n; ++i) {
-      double m = 0;
-      const double di = diag(f, i);
-      row(f, i, [&](std::size_t j, double a) { m = std::max(m, strength(f, i, j, a, di)); });
-      smax_[i] = m;
-      parent_[i] = static_cast<Index>(i);
-    }
-    // beta = 0.1 measured best on the femto sample (513^2: 50 FGMRES iterations for
-    // a cold solve against 57 at 0.25 and 65 at 0.05; coarsening 3.6 x per level).
-    const double beta = 0.1;
-    auto find = [&](Index i) {
-      while (parent_[i] != i) {
-        parent_[i] = parent_[parent_[i]];
-        i = parent_[i];
-      }
-      return i;
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-      const Index gx = f.bx[i] / 2, gy = f.by[i] / 2;
-      const double di = diag(f, i);
-      row(f, i, [&](std::size_t j, double a) {
-        if (j < i || f.bx[j] / 2 != gx || f.by[j] / 2 != gy) return;
-        const double s = strength(f, i, j, a, di);
-        if (s > 0 && s >= beta * smax_[i] && s >= beta * smax_[j]) {
-          const Index ri = find(static_cast<Index>(i)), rj = find(static_cast<Index>(j));
-          if (ri != rj) parent_[std::max(ri, rj)] = std::min(ri, rj);
-        }
-      });
-    }
-    // Number the parts in order of their group (row by row), so coarse Gauss-Seidel
-    // still sweeps roughly in x order.
-    Index gnx = 0, gny = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      gnx = std::max(gnx, f.bx[i] / 2 + 1);
-      gny = std::max(gny, f.by[i] / 2 + 1);
-    }
-    fit(order_, n);
-    fit(count_, static_cast<std::size_t>(gnx) * gny + 1);
-    std::fill(count_.begin(), count_.end(), 0);
-    for (std::size_t i = 0; i < n; ++i) ++count_[(f.by[i] / 2) * gnx + f.bx[i] / 2 + 1];
-    for (std::size_t g = 1; g < count_.size(); ++g) count_[g] += count_[g - 1];
-    for (std::size_t i = 0; i < n; ++i) order_[count_[(f.by[i] / 2) * gnx + f.bx[i] / 2]++] = static_cast<Index>(i);
-    std::fill(f.agg.begin(), f.agg.end(), -1);
-    Index nc = 0;
-    c.bx.clear();
-    c.by.clear();
-    for (std::size_t q = 0; q < n; ++q) {
-      const Index i = order_[q], r = find(i);
-      if (f.agg[r] < 0) {
-        f.agg[r] = nc++;
-        c.bx.push_back(f.bx[r] / 2);
-        c.by.push_back(f.by[r] / 2);
-      }
-      f.agg[i] = f.agg[r];
-    }
-    c.n = static_cast<std::size_t>(nc);
-    c.A5 = nullptr;
-  }
-
-  double strength(const MgLevel& f, std::size_t i, std::size_t j, double aij, double di) const {
-    const double dj = diag(f, j);
-    if (!(di > 0) || !(dj > 0)) return 0;
-    const double aji = entry(f, j, i);
-    return -(aij + aji) / (2.0 * std::sqrt(di * dj));
-  }
-
-  // Coarse operator of piecewise-constant interpolation and summing restriction.
-  void galerkin(const MgLevel& f, MgLevel& c) {
-    const std::size_t n = f.n, nc = c.n;
-    // Members of each aggregate, by counting sort.
-    fit(mptr_, nc + 1);
-    fit(members_, n);
-    std::fill(mptr_.begin(), mptr_.end(), 0);
-    for (std::size_t i = 0; i < n; ++i) ++mptr_[f.agg[i] + 1];
-    for (std::size_t I = 0; I < nc; ++I) mptr_[I + 1] += mptr_[I];
-    fit(fillpos_, nc);
-    for (std::size_t I = 0; I < nc; ++I) fillpos_[I] = mptr_[I];
-    for (std::size_t i = 0; i < n; ++i) members_[fillpos_[f.agg[i]]++] = static_cast<Index>(i);
-    Csr& A = c.A;
-    fit(A.ptr, nc + 1);
-    fit(A.mid, nc);
-    fit(A.diag, nc);
-    A.col.clear();
-    A.val.clear();
-    fit(marker_, nc);
-    std::fill(marker_.begin(), marker_.end(), -1);
-    A.ptr[0] = 0;
-    for (std::size_t I = 0; I < nc; ++I) {
-      double d = 0;
-      const Index start = static_cast<Index>(A.col.size());
-      for (Index q = mptr_[I]; q < mptr_[I + 1]; ++q) {
-        const std::size_t i = static_cast<std::size_t>(members_[q]);
-        const bool weighted = f.A5 && !weights_.empty();
-        d += weighted ? diag(f, i) * weights_[i] : diag(f, i);
-        row(f, i, [&](std::size_t j, double a) {
-          if (weighted) a *= weights_[j];
-          const Index J = f.agg[j];
-          if (static_cast<std::size_t>(J) == I) {
-            d += a;
-          } else if (marker_[J] < start) {
-            marker_[J] = static_cast<Index>(A.col.size());
-            A.col.push_back(J);
-            A.val.push_back(a);
-          } else {
-            A.val[marker_[J]] += a;
-          }
-        });
-      }
-      A.diag[I] = d;
-      const Index end = static_cast<Index>(A.col.size());
-      Index lo = start, hi = end;
-      while (lo < hi) {
-        if (static_cast<std::size_t>(A.col[lo]) < I) {
-          ++lo;
-        } else {
-          --hi;
-          std::swap(A.col[lo], A.col[hi]);
-          std::swap(A.val[lo], A.val[hi]);
-        }
-      }
-      A.mid[I] = lo;
-      A.ptr[I + 1] = end;
-    }
-  }
-
   // Gauss-Seidel sweep. `from_zero`: x is 0 on entry, so the not-yet-visited
   // neighbours contribute nothing and x need not be cleared first.
   void smooth(const MgLevel& L, const double* b, double* x, bool forward, bool from_zero) const {
@@ -815,9 +598,7 @@ class MultigridSolver final : public LinearSolver {
   std::vector<double> Hm_, cs_, sn_, g_, y_, h_;
   BigVector<double> t_, inv_scale_;
   std::span<const double> scale_;
-  // Aggregation work.
-  BigVector<double> smax_;
-  BigVector<Index> parent_, order_, count_, mptr_, members_, fillpos_, marker_;
+  Coarsening coarsening_;
   mutable std::vector<double> row_tmp_;
   Smoother5 f5_;
   std::span<const double> weights_in_;  // set_interpolation_weights(), read at setup()

@@ -69,70 +69,116 @@ double frozen_scaled_residual(const BigVector<double>& R, const BigVector<double
   return r;
 }
 
-}  // namespace
+// One call of newton(): the iterate and the level's work, step by step.
+class NewtonRun {
+ public:
+  NewtonRun(Level& lv, const SlipModel& slip, LinearSolver& linear, std::unique_ptr<LinearSolver>& direct,
+            BigVector<double>& P, NewtonWork& w, const NewtonOptions& o)
+      : lv_(lv), slip_(slip), linear_(linear), direct_(direct), P_(P), w_(w), o_(o), unode_(lv.unknown_node()),
+        nu_(lv.unknowns()), lagged_(o.reuse_preconditioner && linear.keeps_preconditioner()) {
+    w.history.clear();
+    w.linear_iterations = 0;
+    w.fallbacks = 0;
+    w.setups = 0;
+    w.evaluate_s = w.setup_s = w.solve_s = 0;
+    w.jacobian_current = false;
+    clock_ = std::chrono::steady_clock::now();
+  }
 
-NewtonResult newton(Level& lv, const SlipModel& slip, LinearSolver& linear,
-                    std::unique_ptr<LinearSolver>& direct, BigVector<double>& P, NewtonWork& w,
-                    const NewtonOptions& o, const char* label) {
-  NewtonResult res;
-  w.history.clear();
-  w.linear_iterations = 0;
-  w.fallbacks = 0;
-  w.setups = 0;
-  w.evaluate_s = w.setup_s = w.solve_s = 0;
-  w.jacobian_current = false;
-  auto clock = std::chrono::steady_clock::now();
-  double other = 0;
-  const auto& unode = lv.unknown_node();
-  const std::size_t nu = lv.unknowns();
-  const bool lagged = o.reuse_preconditioner && linear.keeps_preconditioner();
-  double prev = 0;
-  int failed_searches = 0;
-  // What is known at P: R and J together (the accepted first line-search trial
-  // evaluated both), or R alone (a trial expected to converge skipped J; the scales
-  // of the convergence test are then the last Jacobian's).
-  bool have_jacobian = false, have_residual = false;
-  for (int it = 0;; ++it) {
-    lap(clock, other);
-    if (!have_jacobian && !have_residual) {
-      lv.evaluate(P, w.R, &w.J, slip);
-      have_jacobian = true;
+  NewtonResult run(const char* label) {
+    NewtonResult res;
+    for (int it = 0;; ++it) {
+      const double r = measure(it);
+      res.iterations = it;
+      res.residual = r;
+      w_.history.push_back(r);
+      if (!std::isfinite(r)) {
+        res.finite = false;
+        res.where = first_non_finite(lv_, w_.R, have_jacobian_ ? &w_.J : nullptr);
+        return res;
+      }
+      if (r <= o_.tolerance) {
+        res.converged = true;
+        w_.jacobian_current = have_jacobian_;
+        return res;
+      }
+      if (it >= o_.max_iterations) {
+        w_.jacobian_current = have_jacobian_;
+        return res;
+      }
+      have_jacobian_ = have_residual_ = false;
+
+      bool at_floor = false, fresh = false;
+      const double eta = forcing(r, it, at_floor);
+      const int li = solve_linear(eta, fresh);
+      if (li < 0) {
+        res.finite = false;
+        res.where = "the linear solve failed (singular Jacobian)";
+        return res;
+      }
+      w_.linear_iterations += li;
+
+      const Search search = line_search(r, at_floor);
+      if (o_.verbose)
+        std::fprintf(stderr, "reynolds %s: iteration %d residual %.3e step %.3g%s linear %d%s\n", label, it, r,
+                     search.alpha, search.accepted ? "" : " (no descent)", li, fresh ? " (new preconditioner)" : "");
+      if (!search.accepted) {
+        if (!search.any_finite) {
+          // Even a step of 1e-4 of Newton's gives NaN or infinity: a model breaks down
+          // next to this iterate (typically the slip model); say where.
+          res.finite = false;
+          res.iterations = it + 1;
+          res.where = "every line-search step gave a non-finite residual, e.g. at " +
+                      first_non_finite(lv_, w_.R_trial, nullptr);
+          return res;
+        }
+        // Keep the smallest finite step: a long stall is reported as non-convergence.
+        if (!std::isfinite(search.phi) || ++failed_searches_ > 3) {
+          res.iterations = it + 1;
+          return res;
+        }
+        // The smallest step was taken below: its residual is R_trial.
+        have_residual_ = true;
+      } else {
+        failed_searches_ = 0;
+      }
+      std::swap(P_, w_.P_trial);
+      std::swap(w_.R, w_.R_trial);
+      if (have_jacobian_) std::swap(w_.J, w_.J_trial);
     }
-    lap(clock, w.evaluate_s);
-    double r = have_jacobian ? scaled_residual(w.J, w.R, w.scale) : frozen_scaled_residual(w.R, w.scale);
-    if (std::isfinite(r) && r > o.tolerance && it < o.max_iterations && !have_jacobian) {
+  }
+
+ private:
+  // The scaled residual at P: R (and J) evaluated unless the accepted line-search
+  // trial left them, J added when a step expected to converge did not.
+  double measure(int it) {
+    lap(clock_, other_);
+    if (!have_jacobian_ && !have_residual_) {
+      lv_.evaluate(P_, w_.R, &w_.J, slip_);
+      have_jacobian_ = true;
+    }
+    lap(clock_, w_.evaluate_s);
+    double r = have_jacobian_ ? scaled_residual(w_.J, w_.R, w_.scale) : frozen_scaled_residual(w_.R, w_.scale);
+    if (std::isfinite(r) && r > o_.tolerance && it < o_.max_iterations && !have_jacobian_) {
       // The step was expected to converge and did not: the next one needs J here.
-      lap(clock, other);
-      lv.evaluate(P, w.R, &w.J, slip);
-      lap(clock, w.evaluate_s);
-      have_jacobian = true;
-      r = scaled_residual(w.J, w.R, w.scale);
+      lap(clock_, other_);
+      lv_.evaluate(P_, w_.R, &w_.J, slip_);
+      lap(clock_, w_.evaluate_s);
+      have_jacobian_ = true;
+      r = scaled_residual(w_.J, w_.R, w_.scale);
     }
-    res.iterations = it;
-    res.residual = r;
-    w.history.push_back(r);
-    if (!std::isfinite(r)) {
-      res.finite = false;
-      res.where = first_non_finite(lv, w.R, have_jacobian ? &w.J : nullptr);
-      return res;
-    }
-    if (r <= o.tolerance) {
-      res.converged = true;
-      w.jacobian_current = have_jacobian;
-      return res;
-    }
-    if (it >= o.max_iterations) {
-      w.jacobian_current = have_jacobian;
-      return res;
-    }
-    have_jacobian = have_residual = false;
+    return r;
+  }
 
+  // The right-hand side, row-scaled, and the linear tolerance of this step;
+  // `at_floor`: the tolerance is the one the target needs.
+  double forcing(double r, int it, bool& at_floor) {
     // The Krylov residual is measured row-scaled, like the nonlinear test (raw rows
     // differ by orders of magnitude between rails and recesses).
     double rhs2 = 0;
-    for (std::size_t k = 0; k < nu; ++k) {
-      w.rhs[k] = -w.R[k] * w.scale[k];
-      rhs2 += w.rhs[k] * w.rhs[k];
+    for (std::size_t k = 0; k < nu_; ++k) {
+      w_.rhs[k] = -w_.R[k] * w_.scale[k];
+      rhs2 += w_.rhs[k] * w_.rhs[k];
     }
     // Inexact Newton: the linear tolerance follows the nonlinear convergence
     // (Eisenstat-Walker, choice 2; at the first step, eta = r, the forcing that keeps
@@ -140,149 +186,159 @@ NewtonResult newton(Level& lv, const SlipModel& slip, LinearSolver& linear,
     // step), but never tighter than the target needs: a linear residual of
     // tolerance / 2 in the 2-norm bounds the next scaled residual (an infinity norm)
     // by tolerance / 2 plus the quadratic Newton remainder.
-    double eta = it > 0 ? std::min(o.max_forcing, 0.9 * (r / prev) * (r / prev)) : std::min(o.max_forcing, r);
-    const double floor = std::min(o.max_forcing, 0.5 * o.tolerance / std::sqrt(rhs2));
-    const bool at_floor = eta <= floor;
+    double eta = it > 0 ? std::min(o_.max_forcing, 0.9 * (r / prev_) * (r / prev_)) : std::min(o_.max_forcing, r);
+    const double floor = std::min(o_.max_forcing, 0.5 * o_.tolerance / std::sqrt(rhs2));
+    at_floor = eta <= floor;
     eta = std::max(std::max(eta, floor), 1e-12);
-    prev = r;
+    prev_ = r;
+    return eta;
+  }
 
-    // The linear solve: under the preconditioner of an earlier Jacobian while it still
-    // converges about as fast as when it was built (a nearby attitude, the next time
-    // step, the next Newton step), rebuilt when it slows down or fails.
-    lap(clock, other);
-    bool fresh = false;
-    auto rebuild = [&] {
-      // The multigrid interpolates corrections in proportion to the pressure: near the
-      // compressed film's high-pressure pads the Jacobian nearly annihilates dP ~ P
-      // (the mass flux of a film at high bearing number is ~ P H), not a constant
-      // (measured: FGMRES to 1e-8 on the CML femto's converged Jacobian at 257^2,
-      // 36 -> 22 iterations).
-      for (std::size_t k = 0; k < nu; ++k) w.weights[k] = P[unode[k]];
-      linear.set_interpolation_weights(w.weights);
-      linear.setup(w.J, w.scale, true);
-      fresh = true;
-      ++w.setups;
-      lap(clock, w.setup_s);
-    };
-    if (!lagged || !w.preconditioner_ready || w.preconditioner_stale) {
-      rebuild();
-      w.preconditioner_stale = false;
-      w.preconditioner_ready = true;
+  void rebuild(bool& fresh) {
+    // The multigrid interpolates corrections in proportion to the pressure: near the
+    // compressed film's high-pressure pads the Jacobian nearly annihilates dP ~ P
+    // (the mass flux of a film at high bearing number is ~ P H), not a constant
+    // (measured: FGMRES to 1e-8 on the CML femto's converged Jacobian at 257^2,
+    // 36 -> 22 iterations).
+    for (std::size_t k = 0; k < nu_; ++k) w_.weights[k] = P_[unode_[k]];
+    linear_.set_interpolation_weights(w_.weights);
+    linear_.setup(w_.J, w_.scale, true);
+    fresh = true;
+    ++w_.setups;
+    lap(clock_, w_.setup_s);
+  }
+
+  // The linear solve into dP: under the preconditioner of an earlier Jacobian while it
+  // still converges about as fast as when it was built (a nearby attitude, the next
+  // time step, the next Newton step), rebuilt when it slows down or fails; the direct
+  // LU when the iterative solver stalls. Returns the iterations, < 0 when even that
+  // failed. `fresh`: the preconditioner was built for this step.
+  int solve_linear(double eta, bool& fresh) {
+    lap(clock_, other_);
+    if (!lagged_ || !w_.preconditioner_ready || w_.preconditioner_stale) {
+      rebuild(fresh);
+      w_.preconditioner_stale = false;
+      w_.preconditioner_ready = true;
     } else {
-      linear.set_operator(w.J, w.scale);
-      lap(clock, w.setup_s);
+      linear_.set_operator(w_.J, w_.scale);
+      lap(clock_, w_.setup_s);
     }
     // A lagged preconditioner gets a budget of three times the iterations it needed
     // per digit when it was built; beyond it, rebuild and start again (going on from
     // where it stopped was measured slower: what it leaves is what is hard for the new
     // preconditioner too, 100 iterations instead of 12).
-    const int budget = fresh || !(w.fresh_rate > 0)
+    const int budget = fresh || !(w_.fresh_rate > 0)
                            ? 0
-                           : std::max(10, int(std::ceil(3 * -std::log10(eta) / w.fresh_rate)));
-    int li = linear.solve(w.rhs, w.dP, eta, false, budget);
-    lap(clock, w.solve_s);
+                           : std::max(10, int(std::ceil(3 * -std::log10(eta) / w_.fresh_rate)));
+    int li = linear_.solve(w_.rhs, w_.dP, eta, false, budget);
+    lap(clock_, w_.solve_s);
     int spent = li < 0 ? budget : 0, last = li;
-    if (li < 0 && lagged && !fresh) {
+    if (li < 0 && lagged_ && !fresh) {
       // New aggregates too: the old ones may come from a far-away iterate (the first
       // of a cold start).
-      rebuild();
-      last = li = linear.solve(w.rhs, w.dP, eta);
-      lap(clock, w.solve_s);
+      rebuild(fresh);
+      last = li = linear_.solve(w_.rhs, w_.dP, eta);
+      lap(clock_, w_.solve_s);
       if (li >= 0) li += spent;
     }
     if (li < 0) {
       // The iterative solver stalled on this Jacobian: fall back to the direct LU.
-      if (!direct) direct = make_direct_solver(w.J.n1, w.J.n2);
-      if (direct.get() != &linear) {
-        ++w.fallbacks;
-        direct->setup(w.J, w.scale);
-        lap(clock, w.setup_s);
-        li = direct->solve(w.rhs, w.dP, eta);
-        w.preconditioner_stale = true;
+      if (!direct_) direct_ = make_direct_solver(w_.J.n1, w_.J.n2);
+      if (direct_.get() != &linear_) {
+        ++w_.fallbacks;
+        direct_->setup(w_.J, w_.scale);
+        lap(clock_, w_.setup_s);
+        li = direct_->solve(w_.rhs, w_.dP, eta);
+        w_.preconditioner_stale = true;
       }
-      lap(clock, w.solve_s);
-      if (li < 0) {
-        res.finite = false;
-        res.where = "the linear solve failed (singular Jacobian)";
-        return res;
-      }
-    } else if (lagged && last > 0) {
+      lap(clock_, w_.solve_s);
+    } else if (lagged_ && last > 0) {
       // Digits of reduction per Krylov iteration: a lagged preconditioner that gives
       // less than half of what it gave when built is rebuilt for the next step.
       const double rate = -std::log10(eta) / last;
       if (fresh)
-        w.fresh_rate = rate;
-      else if (last > 3 && rate < 0.5 * w.fresh_rate)
-        w.preconditioner_stale = true;
+        w_.fresh_rate = rate;
+      else if (last > 3 && rate < 0.5 * w_.fresh_rate)
+        w_.preconditioner_stale = true;
     }
-    w.linear_iterations += li;
+    return li;
+  }
 
+  struct Search {
+    bool accepted = false, any_finite = false;
+    double alpha = 0, phi = INFINITY;  // the last step tried and its merit
+  };
+
+  // Backtracking along dP from P into P_trial, R_trial (and J_trial) on the scaled
+  // residual, scales frozen at this iterate.
+  Search line_search(double r, bool at_floor) {
     // Keep P positive: a step may remove at most 90% of any nodal pressure.
     double amax = 1.0;
-    for (std::size_t k = 0; k < nu; ++k) {
-      const double p = P[unode[k]], d = w.dP[k];
+    for (std::size_t k = 0; k < nu_; ++k) {
+      const double p = P_[unode_[k]], d = w_.dP[k];
       if (d < 0 && -d * amax > 0.9 * p) amax = 0.9 * p / -d;
     }
     // A step from close to the solution with a linear solve to the tolerance floor
     // is expected to converge (quadratic remainder ~2 r^2, measured ~0.5 on the
     // femto sliders): its trial needs no Jacobian.
-    const bool expect_convergence = at_floor && amax == 1.0 && 2 * r * r <= 0.4 * o.tolerance;
-    // Backtracking on the scaled residual (scales frozen at this iterate).
-    const double phi0 = merit(w.R, w.scale);
-    double alpha = amax, phi = INFINITY;
-    bool accepted = false, any_finite = false;
+    const bool expect_convergence = at_floor && amax == 1.0 && 2 * r * r <= 0.4 * o_.tolerance;
+    const double phi0 = merit(w_.R, w_.scale);
+    Search s;
+    s.alpha = amax;
     for (int bt = 0; bt < 12; ++bt) {
-      std::copy(P.begin(), P.end(), w.P_trial.begin());
-      for (std::size_t k = 0; k < nu; ++k) w.P_trial[unode[k]] += alpha * w.dP[k];
+      std::copy(P_.begin(), P_.end(), w_.P_trial.begin());
+      for (std::size_t k = 0; k < nu_; ++k) w_.P_trial[unode_[k]] += s.alpha * w_.dP[k];
       // The first trial is usually accepted: evaluate its Jacobian too, which the
       // next iteration then reuses (the residual costs about as much as both).
       const bool with_j = bt == 0 && !expect_convergence;
-      lap(clock, other);
-      lv.evaluate(w.P_trial, w.R_trial, with_j ? &w.J_trial : nullptr, slip);
-      lap(clock, w.evaluate_s);
-      phi = merit(w.R_trial, w.scale);
-      any_finite = any_finite || std::isfinite(phi);
-      if (std::isfinite(phi) && phi <= (1.0 - 2e-4 * alpha) * phi0) {
-        accepted = true;
-        have_jacobian = with_j;
-        have_residual = !with_j;
+      lap(clock_, other_);
+      lv_.evaluate(w_.P_trial, w_.R_trial, with_j ? &w_.J_trial : nullptr, slip_);
+      lap(clock_, w_.evaluate_s);
+      s.phi = merit(w_.R_trial, w_.scale);
+      s.any_finite = s.any_finite || std::isfinite(s.phi);
+      if (std::isfinite(s.phi) && s.phi <= (1.0 - 2e-4 * s.alpha) * phi0) {
+        s.accepted = true;
+        have_jacobian_ = with_j;
+        have_residual_ = !with_j;
         break;
       }
       // Minimiser of the quadratic through phi(0), phi'(0) = -2 phi0 and phi(alpha).
-      double next = 0.5 * alpha;
-      if (std::isfinite(phi)) {
-        const double q = phi - phi0 + 2.0 * phi0 * alpha;
-        if (q > 0) next = phi0 * alpha * alpha / q;
+      double next = 0.5 * s.alpha;
+      if (std::isfinite(s.phi)) {
+        const double q = s.phi - phi0 + 2.0 * phi0 * s.alpha;
+        if (q > 0) next = phi0 * s.alpha * s.alpha / q;
       }
-      alpha = std::clamp(next, 0.1 * alpha, 0.5 * alpha);
+      s.alpha = std::clamp(next, 0.1 * s.alpha, 0.5 * s.alpha);
     }
-    if (o.verbose)
-      std::fprintf(stderr, "reynolds %s: iteration %d residual %.3e step %.3g%s linear %d%s\n", label, it, r,
-                   alpha, accepted ? "" : " (no descent)", li, fresh ? " (new preconditioner)" : "");
-    if (!accepted) {
-      if (!any_finite) {
-        // Even a step of 1e-4 of Newton's gives NaN or infinity: a model breaks down
-        // next to this iterate (typically the slip model); say where.
-        res.finite = false;
-        res.iterations = it + 1;
-        res.where = "every line-search step gave a non-finite residual, e.g. at " +
-                    first_non_finite(lv, w.R_trial, nullptr);
-        return res;
-      }
-      // Keep the smallest finite step: a long stall is reported as non-convergence.
-      if (!std::isfinite(phi) || ++failed_searches > 3) {
-        res.iterations = it + 1;
-        return res;
-      }
-      // The smallest step was taken below: its residual is R_trial.
-      have_residual = true;
-    } else {
-      failed_searches = 0;
-    }
-    std::swap(P, w.P_trial);
-    std::swap(w.R, w.R_trial);
-    if (have_jacobian) std::swap(w.J, w.J_trial);
+    return s;
   }
+
+  Level& lv_;
+  const SlipModel& slip_;
+  LinearSolver& linear_;
+  std::unique_ptr<LinearSolver>& direct_;
+  BigVector<double>& P_;
+  NewtonWork& w_;
+  const NewtonOptions& o_;
+  const BigVector<std::int32_t>& unode_;
+  const std::size_t nu_;
+  const bool lagged_;
+  std::chrono::steady_clock::time_point clock_;
+  double other_ = 0;  // time outside the evaluations and solves
+  double prev_ = 0;   // the last iteration's scaled residual
+  int failed_searches_ = 0;
+  // What is known at P: R and J together (the accepted first line-search trial
+  // evaluated both), or R alone (a trial expected to converge skipped J; the scales
+  // of the convergence test are then the last Jacobian's).
+  bool have_jacobian_ = false, have_residual_ = false;
+};
+
+}  // namespace
+
+NewtonResult newton(Level& lv, const SlipModel& slip, LinearSolver& linear,
+                    std::unique_ptr<LinearSolver>& direct, BigVector<double>& P, NewtonWork& w,
+                    const NewtonOptions& o, const char* label) {
+  return NewtonRun(lv, slip, linear, direct, P, w, o).run(label);
 }
 
 }  // namespace hdisim::reynolds

@@ -156,6 +156,151 @@ class SteadyRun {
   SurfaceForces* surface_;
 };
 
+// The shear moments' derivatives d(shear moments)/d(attitude), a secant (Broyden)
+// estimate from step to step: the air shear's moments are not differentiated exactly.
+struct ShearSecant {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  std::optional<std::array<double, 2>> last_shear;
+  std::optional<Eigen::Vector3d> last_q;
+
+  // `q`: the attitude at `cur` scaled to metres of spacing (fh, pitch L, roll B/2);
+  // `previous`: the attitude of the last iteration.
+  void update(const Eval& cur, const Attitude& previous, const Eigen::Vector3d& q, double L, double half_b) {
+    if (last_q && last_shear) {
+      const Eigen::Vector3d dq = q - *last_q;
+      const double nn = dq.squaredNorm();
+      if (nn > 0) {
+        const Eigen::Vector3d dq_phys(cur.attitude.fh_m - previous.fh_m, cur.attitude.pitch_rad - previous.pitch_rad,
+                                      cur.attitude.roll_rad - previous.roll_rad);
+        const Eigen::Vector3d dm(0.0, cur.shear_moment[0] - (*last_shear)[0], cur.shear_moment[1] - (*last_shear)[1]);
+        // Broyden's update: C dq_phys ~ dm.
+        const Eigen::Vector3d resid = dm - C * dq_phys;
+        // dq = D dq_phys with D = diag(1, L, B/2): the least change of C in the D-norm.
+        const Eigen::Vector3d Dd(1.0, L, half_b);
+        const Eigen::Vector3d v = (Dd.array() * Dd.array() * dq_phys.array()).matrix() / nn;
+        C += resid * v.transpose();
+      }
+    }
+    last_q = q;
+    last_shear = cur.shear_moment;
+  }
+};
+
+std::string scaled_errors_text(const Eval& cur) {
+  return format_numbers("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0], cur.scaled[1],
+                        cur.scaled[2]);
+}
+
+// "no equilibrium" at a local minimum of the imbalance, `flat` iterations without
+// progress; names a fold when the scaled Jacobian `Js` is nearly singular along the
+// scaled residual `rs`.
+std::string local_minimum_failure(const Eigen::Matrix3d& Js, const Eigen::Vector3d& rs, const Eval& cur, int flat) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Js, Eigen::ComputeFullU);
+  const Eigen::Vector3d sv = svd.singularValues();
+  const double along = std::fabs(svd.matrixU().col(2).dot(rs)) / rs.norm();
+  std::string failure =
+      format_numbers("no equilibrium: the imbalance has a local minimum at fh = %.4g nm, pitch = %.4g urad, "
+                     "roll = %.4g urad (it fell by less than 10 %% in %.0f iterations of Newton and "
+                     "Levenberg-Marquardt steps with the exact Jacobian)",
+                     cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6, flat);
+  failure += scaled_errors_text(cur);
+  failure += format_numbers("; the scaled Jacobian's smallest singular value is %.2g of its largest and carries %.0f %% "
+                            "of the imbalance",
+                            sv[2] / sv[0], 100 * along);
+  if (sv[2] < 1e-2 * sv[0] && along > 0.9)
+    failure += " -- a fold: the equilibrium branch turns back before it balances the load";
+  return failure;
+}
+
+// "no equilibrium" when no step has reduced the imbalance for `stalled` iterations.
+std::string stuck_failure(const Eval& cur, int stalled) {
+  std::string failure =
+      format_numbers("no equilibrium: the attitude iteration is stuck at fh = %.4g nm, pitch = %.4g urad, "
+                     "roll = %.4g urad for %.0f iterations (no step reduces the imbalance)",
+                     cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6, stalled);
+  failure += scaled_errors_text(cur);
+  if (std::sqrt(cur.merit) < 1e-5)
+    failure += " -- an imbalance at the level of the Reynolds solve's accuracy: loosen [steady] tolerance "
+               "or tighten [solver] tolerance";
+  return failure;
+}
+
+// The Levenberg-Marquardt damping carried from one iteration to the next.
+struct DampingState {
+  double mu = 0;  // 0: Newton
+  int last_watchdog = -1000;  // the iteration of the last watchdog step
+};
+
+struct StepOutcome {
+  bool accepted = false, have_trial = false;
+  bool limited_down = false;  // the first step wanted the slider lower than the spacing limit allows
+  bool tried_solve = false;   // the bearing solver has solved at a trial since `cur`
+  double alpha = 0;           // the fraction of the last step tried
+};
+
+// One iteration's steps from `cur`, Levenberg-Marquardt in scaled variables (spacings
+// in m, residuals relative to the preload: the scaled Jacobian `Js`, residual `rs`,
+// variable scales `Dq`): mu = 0 is Newton's step and is tried first; a trial that does
+// not reduce the imbalance, or that Reynolds cannot solve, raises mu, which turns the
+// step toward steepest descent and keeps it out of directions the loads barely depend
+// on (a plane slider's scale invariance at high bearing numbers). Up to 12 trials;
+// the accepted one is in `trial`.
+StepOutcome try_steps(SteadyRun& run, const Eval& cur, Eval& trial, const Eigen::Matrix3d& Js,
+                      const Eigen::Vector3d& rs, const Eigen::Vector3d& Dq, int it, DampingState& search,
+                      bool verbose) {
+  const Eigen::Matrix3d JtJ = Js.transpose() * Js;
+  const Eigen::Vector3d g = Js.transpose() * rs;
+  const double mu0 = 1e-3 * std::max(JtJ.diagonal().maxCoeff(), 1e-300);
+  StepOutcome o;
+  double& mu = search.mu;
+  for (int attempt = 0; attempt < 12 && !o.accepted; ++attempt) {
+    Eigen::Vector3d du;
+    if (mu == 0) du = -Js.fullPivLu().solve(rs);
+    else du = -(JtJ + mu * Eigen::Matrix3d::Identity()).ldlt().solve(g);
+    const Eigen::Vector3d step = du.cwiseQuotient(Dq);
+    if (!step.allFinite()) {
+      mu = std::max(10 * mu, mu0);
+      continue;
+    }
+    // Each rejection also halves the step: far from the solution, with the loads as
+    // steep as adhesion near contact makes them, a shorter Newton step is often the
+    // descent that a damped one is not.
+    o.alpha = run.step_limit(cur, step) * std::ldexp(1.0, -attempt);
+    const Attitude full{cur.attitude.fh_m + step[0], cur.attitude.pitch_rad + step[1], cur.attitude.roll_rad + step[2]};
+    if (attempt == 0) o.limited_down = o.alpha < 1.0 && (step[0] < 0 || run.min_h(full) < cur.min_spacing_m);
+    const Attitude ta{cur.attitude.fh_m + o.alpha * step[0], cur.attitude.pitch_rad + o.alpha * step[1],
+                      cur.attitude.roll_rad + o.alpha * step[2]};
+    bool solved = o.alpha > 0;
+    if (solved) {
+      o.tried_solve = true;
+      try {
+        run.evaluate(ta, cur.bearing.pressure_Pa, trial);
+      } catch (const ConvergenceError&) {
+        solved = false;
+      }
+    }
+    if (solved) {
+      o.have_trial = true;
+      o.accepted = trial.merit <= (1.0 - 1e-4 * o.alpha) * cur.merit;
+      // Watchdog: a full, unlimited Newton step may raise the imbalance on the way to
+      // quadratic convergence (nearly indeterminate attitudes do that); take one such
+      // step, within ten times the imbalance, at most every third iteration.
+      if (!o.accepted && attempt == 0 && mu == 0 && o.alpha == 1.0 && trial.merit < 10 * cur.merit &&
+          it - search.last_watchdog >= 3) {
+        o.accepted = true;
+        search.last_watchdog = it;
+      }
+    }
+    if (verbose)
+      std::fprintf(stderr, "  trial mu %.3g step limit %.3g: %s merit %.4g (now %.4g)\n", mu, o.alpha,
+                   solved ? (o.accepted ? "accepted," : "rejected,") : "no solve,", solved ? trial.merit : 0.0,
+                   cur.merit);
+    if (o.accepted) mu = mu <= mu0 ? 0.0 : mu / 10;
+    else mu = std::max(10 * mu, mu0);
+  }
+  return o;
+}
+
 }  // namespace
 
 SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial, const SteadyOptions& options) {
@@ -182,14 +327,11 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     run.evaluate(cur.attitude, cur.bearing.pressure_Pa, cur);
     solved_at_cur = true;
   };
-  Eigen::Matrix3d broyden = Eigen::Matrix3d::Zero();  // d(shear moments)/d(attitude), secant estimate
-  std::optional<std::array<double, 2>> last_shear;
-  std::optional<Eigen::Vector3d> last_q;
+  ShearSecant shear;
   int stalled = 0, driven_down = 0;
   // Merit at each iteration, for the local-minimum test below.
   std::vector<double> merits;
-  double mu = 0;  // Levenberg-Marquardt damping (0: Newton)
-  int last_watchdog = -1000;
+  DampingState search;
   double best_upward_N = -INFINITY, best_upward_hmin = 0;
   // Attitude variables scaled to metres of spacing for the secant update's norm.
   const double half_b = 0.5 * (problem.bearing.grid().y_m.back() - problem.bearing.grid().y_m.front());
@@ -223,38 +365,16 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       break;
     }
 
-    // Secant update of the shear-moment derivatives from the last step.
     const Eigen::Vector3d q = scaled_q(cur.attitude);
-    if (last_q && last_shear) {
-      const Eigen::Vector3d dq = q - *last_q;
-      const double nn = dq.squaredNorm();
-      if (nn > 0) {
-        const Eigen::Vector3d dq_phys(cur.attitude.fh_m - out.history.back().attitude.fh_m,
-                                      cur.attitude.pitch_rad - out.history.back().attitude.pitch_rad,
-                                      cur.attitude.roll_rad - out.history.back().attitude.roll_rad);
-        const Eigen::Vector3d dm(0.0, cur.shear_moment[0] - (*last_shear)[0], cur.shear_moment[1] - (*last_shear)[1]);
-        // Broyden's update: C dq_phys ~ dm.
-        const Eigen::Vector3d resid = dm - broyden * dq_phys;
-        // dq = D dq_phys with D = diag(1, L, B/2): the least change of C in the D-norm.
-        const Eigen::Vector3d Dd(1.0, L, half_b);
-        const Eigen::Vector3d v = (Dd.array() * Dd.array() * dq_phys.array()).matrix() / nn;
-        broyden += resid * v.transpose();
-      }
-    }
-    last_q = q;
-    last_shear = cur.shear_moment;
+    shear.update(cur, out.history.empty() ? cur.attitude : out.history.back().attitude, q, L, half_b);
 
     Matrix3 kair, ksurf;
     back_to_cur();
     Eigen::Matrix3d J = run.jacobian(cur, kair, ksurf);
     out.stiffness = kair;
     out.surface_stiffness = ksurf;
-    if (options.in_plane_moments && problem.load_point_height_m > 0) J += broyden;
-    // Levenberg-Marquardt in scaled variables (spacings in m, residuals relative to
-    // the preload): mu = 0 is Newton's step and is tried first; a trial that does not
-    // reduce the imbalance, or that Reynolds cannot solve, raises mu, which turns the
-    // step toward steepest descent and keeps it out of directions the loads barely
-    // depend on (a plane slider's scale invariance at high bearing numbers).
+    if (options.in_plane_moments && problem.load_point_height_m > 0) J += shear.C;
+    // Levenberg-Marquardt in scaled variables (try_steps).
     const double fs = SteadyRun::force_scale(cur), ms = fs * L;
     const Eigen::Vector3d Dq(1.0, L, half_b);
     const Eigen::Matrix3d Js = Eigen::Vector3d(1 / fs, 1 / ms, 1 / ms).asDiagonal() * J * Dq.cwiseInverse().asDiagonal();
@@ -269,78 +389,18 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     constexpr int kFlat = 10;
     if (int(merits.size()) > kFlat && cur.merit > 0.9 * merits[merits.size() - 1 - kFlat] &&
         std::sqrt(cur.merit) > 10 * options.tolerance) {
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Js, Eigen::ComputeFullU);
-      const Eigen::Vector3d sv = svd.singularValues();
-      const double along = std::fabs(svd.matrixU().col(2).dot(rs)) / rs.norm();
-      out.failure = format_numbers("no equilibrium: the imbalance has a local minimum at fh = %.4g nm, pitch = %.4g urad, "
-                           "roll = %.4g urad (it fell by less than 10 %% in %.0f iterations of Newton and "
-                           "Levenberg-Marquardt steps with the exact Jacobian)",
-                           cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6, kFlat);
-      out.failure += format_numbers("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
-                            cur.scaled[1], cur.scaled[2]);
-      out.failure += format_numbers("; the scaled Jacobian's smallest singular value is %.2g of its largest and carries %.0f %% "
-                            "of the imbalance",
-                            sv[2] / sv[0], 100 * along);
-      if (sv[2] < 1e-2 * sv[0] && along > 0.9)
-        out.failure += " -- a fold: the equilibrium branch turns back before it balances the load";
+      out.failure = local_minimum_failure(Js, rs, cur, kFlat);
       out.stiffness = kair;
       out.surface_stiffness = ksurf;
       out.history.push_back(rec);
       break;
     }
-    const Eigen::Matrix3d JtJ = Js.transpose() * Js;
-    const Eigen::Vector3d g = Js.transpose() * rs;
-    const double mu0 = 1e-3 * std::max(JtJ.diagonal().maxCoeff(), 1e-300);
-    bool accepted = false, have_trial = false, limited_down = false;
-    double alpha = 0;
-    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
-      Eigen::Vector3d du;
-      if (mu == 0) du = -Js.fullPivLu().solve(rs);
-      else du = -(JtJ + mu * Eigen::Matrix3d::Identity()).ldlt().solve(g);
-      const Eigen::Vector3d step = du.cwiseQuotient(Dq);
-      if (!step.allFinite()) {
-        mu = std::max(10 * mu, mu0);
-        continue;
-      }
-      // Each rejection also halves the step: far from the solution, with the loads as
-      // steep as adhesion near contact makes them, a shorter Newton step is often the
-      // descent that a damped one is not.
-      alpha = run.step_limit(cur, step) * std::ldexp(1.0, -attempt);
-      const Attitude full{cur.attitude.fh_m + step[0], cur.attitude.pitch_rad + step[1], cur.attitude.roll_rad + step[2]};
-      if (attempt == 0) limited_down = alpha < 1.0 && (step[0] < 0 || run.min_h(full) < cur.min_spacing_m);
-      const Attitude ta{cur.attitude.fh_m + alpha * step[0], cur.attitude.pitch_rad + alpha * step[1],
-                        cur.attitude.roll_rad + alpha * step[2]};
-      bool solved = alpha > 0;
-      if (solved) {
-        solved_at_cur = false;
-        try {
-          run.evaluate(ta, cur.bearing.pressure_Pa, trial);
-        } catch (const ConvergenceError&) {
-          solved = false;
-        }
-      }
-      if (solved) {
-        have_trial = true;
-        accepted = trial.merit <= (1.0 - 1e-4 * alpha) * cur.merit;
-        // Watchdog: a full, unlimited Newton step may raise the imbalance on the way to
-        // quadratic convergence (nearly indeterminate attitudes do that); take one such
-        // step, within ten times the imbalance, at most every third iteration.
-        if (!accepted && attempt == 0 && mu == 0 && alpha == 1.0 && trial.merit < 10 * cur.merit &&
-            it - last_watchdog >= 3) {
-          accepted = true;
-          last_watchdog = it;
-        }
-      }
-      if (options.verbose)
-        std::fprintf(stderr, "  trial mu %.3g step limit %.3g: %s merit %.4g (now %.4g)\n", mu, alpha,
-                     solved ? (accepted ? "accepted," : "rejected,") : "no solve,", solved ? trial.merit : 0.0,
-                     cur.merit);
-      if (accepted) mu = mu <= mu0 ? 0.0 : mu / 10;
-      else mu = std::max(10 * mu, mu0);
-    }
-    rec.step_fraction = accepted ? alpha : 0.0;
+    const StepOutcome step = try_steps(run, cur, trial, Js, rs, Dq, it, search, options.verbose);
+    const bool accepted = step.accepted;
+    if (step.tried_solve) solved_at_cur = false;
+    rec.step_fraction = accepted ? step.alpha : 0.0;
     out.history.push_back(rec);
-    const double moved = have_trial ? (scaled_q(trial.attitude) - q).norm() : 0.0;
+    const double moved = step.have_trial ? (scaled_q(trial.attitude) - q).norm() : 0.0;
     if (!accepted || moved <= 1e-9 * std::max(std::fabs(cur.min_spacing_m), 1e-12)) {
       ++stalled;
     } else {
@@ -348,7 +408,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
     }
     // Force short of the preload while every step wants the slider lower than the
     // limits allow: the air bearing (and contact, when on) cannot carry the load.
-    driven_down = (cur.residual[0] < 0 && limited_down) ? driven_down + 1 : 0;
+    driven_down = (cur.residual[0] < 0 && step.limited_down) ? driven_down + 1 : 0;
     if (!run.has_contact() && driven_down >= 8 && cur.min_spacing_m < 0.25e-9) {
       out.failure = format_numbers("no equilibrium: the load capacity is below the preload; at a minimum spacing of "
                            "%.3g nm the air bearing carries %.4g N of the %.4g N preload",
@@ -358,15 +418,7 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
       break;
     }
     if (stalled >= options.stuck_iterations) {
-      out.failure = format_numbers("no equilibrium: the attitude iteration is stuck at fh = %.4g nm, pitch = %.4g urad, "
-                           "roll = %.4g urad for %.0f iterations (no step reduces the imbalance)",
-                           cur.attitude.fh_m * 1e9, cur.attitude.pitch_rad * 1e6, cur.attitude.roll_rad * 1e6,
-                           stalled);
-      out.failure += format_numbers("; scaled errors force %.3g, pitch moment %.3g, roll moment %.3g", cur.scaled[0],
-                            cur.scaled[1], cur.scaled[2]);
-      if (std::sqrt(cur.merit) < 1e-5)
-        out.failure += " -- an imbalance at the level of the Reynolds solve's accuracy: loosen [steady] tolerance "
-                       "or tighten [solver] tolerance";
+      out.failure = stuck_failure(cur, stalled);
       break;
     }
     if (accepted) {
