@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hdisim/config/loader.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/plugin/registry.hpp"
 

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "hdisim/config/loader.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 

@@ -8,6 +8,7 @@
 
 #include <toml++/toml.h>
 
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 #include "test_util.hpp"

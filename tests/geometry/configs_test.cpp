@@ -3,6 +3,7 @@
 #include "hdisim/config/loader.hpp"
 #include "hdisim/core/disk_velocity.hpp"
 #include "hdisim/geometry/abs_geometry.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/grid_builder.hpp"
 #include "hdisim/geometry/load.hpp"

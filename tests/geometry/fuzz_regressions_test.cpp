@@ -7,6 +7,7 @@
 
 #include "hdisim/config/loader.hpp"
 #include "hdisim/geometry/cml_rail.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 

@@ -11,6 +11,7 @@
 #include "cml_sample.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/steady/steady_solver.hpp"
 

@@ -8,7 +8,6 @@
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/loader.hpp"
-#include "hdisim/core/slider.hpp"
 
 namespace hdisim::cli {
 namespace {
@@ -41,13 +40,9 @@ int run(const ParsedArgs& args, std::ostream& out) {
   const RunConfig config = load_config(args.positional(1), overrides, registry);
   const std::filesystem::path dir = args.value("output") ? std::filesystem::path(*args.value("output"))
                                                           : output_dir(config, "export");
-  const CmlExport e = cml_from_config(config, registry);
-  std::vector<std::filesystem::path> inputs = {config.path};
-  const std::string abs = config.section("slider").string("abs");
-  if (!abs.empty()) inputs.push_back(config.resolve(abs));
-  const auto files = write_cml_files(e, dir, args.flag("force"), inputs);
-  for (const auto& n : e.notes) std::cerr << "note: " << n << "\n";
-  out << "wrote " << files[0].string() << " and " << files[1].string() << " (CML Air 8 format)\n";
+  const CmlExportFiles e = export_cml_files(config, registry, dir, args.flag("force"));
+  for (const auto& n : e.exported.notes) std::cerr << "note: " << n << "\n";
+  out << "wrote " << e.files[0].string() << " and " << e.files[1].string() << " (CML Air 8 format)\n";
   return kExitOk;
 }
 

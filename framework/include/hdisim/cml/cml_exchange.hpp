@@ -11,6 +11,7 @@
 
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/geometry/cml_rail.hpp"
+#include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/plugin/registry.hpp"
 
@@ -47,5 +48,15 @@ CmlExport cml_from_config(const RunConfig& config, const PluginRegistry& registr
 // `inputs`, and over existing files unless `force`. Returns the two paths.
 std::vector<std::filesystem::path> write_cml_files(const CmlExport& e, const std::filesystem::path& dir, bool force,
                                                    const std::vector<std::filesystem::path>& inputs);
+
+// `hdisim export cml`: cml_from_config, then write_cml_files into DIR, refusing to
+// write over the config and its ABS file. Returns the export (its notes for stderr)
+// and the two paths written.
+struct CmlExportFiles {
+  CmlExport exported;
+  std::vector<std::filesystem::path> files;
+};
+CmlExportFiles export_cml_files(const RunConfig& config, const PluginRegistry& registry,
+                                const std::filesystem::path& dir, bool force);
 
 }  // namespace hdisim
