@@ -1,7 +1,7 @@
 # The framework: a folder per system, include/hdisim/<system>/ and src/<system>/,
 # each built as its own library hdisim_<system> (dependencies listed below, lowest
 # first), plus the `hdisim` executable. hdisim_core links them all.
-set(HDISIM_SYSTEMS core plugin geometry reynolds loads steady io signal config assembly dynamics modes results cml study cli)
+set(HDISIM_SYSTEMS core plugin geometry reynolds loads steady io signal config assembly dynamics modes results cml inspect study cli)
 set(HDISIM_DEPS_core hdisim::sdk Eigen3::Eigen)
 set(HDISIM_DEPS_plugin hdisim_corelib Boost::filesystem ${CMAKE_DL_LIBS})
 set(HDISIM_DEPS_geometry hdisim_corelib tomlplusplus::tomlplusplus)
@@ -20,9 +20,10 @@ set(HDISIM_DEPS_assembly hdisim_config hdisim_plugin hdisim_geometry hdisim_reyn
 set(HDISIM_DEPS_dynamics hdisim_assembly hdisim_steady hdisim_io hdisim_signal)
 set(HDISIM_DEPS_modes hdisim_dynamics hdisim_assembly hdisim_io)
 set(HDISIM_DEPS_results hdisim_assembly hdisim_config hdisim_dynamics hdisim_modes hdisim_steady hdisim_io hdisim_signal)
-set(HDISIM_DEPS_cml hdisim_assembly hdisim_config hdisim_geometry hdisim_plugin hdisim_reynolds)
+set(HDISIM_DEPS_cml hdisim_assembly hdisim_config hdisim_geometry hdisim_plugin hdisim_reynolds tomlplusplus::tomlplusplus)
+set(HDISIM_DEPS_inspect hdisim_loads hdisim_config hdisim_io hdisim_signal)
 set(HDISIM_DEPS_study hdisim_assembly hdisim_config hdisim_dynamics hdisim_io tomlplusplus::tomlplusplus)
-set(HDISIM_DEPS_cli hdisim_results hdisim_cml hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
+set(HDISIM_DEPS_cli hdisim_results hdisim_cml hdisim_inspect hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
 
 add_library(hdisim_core INTERFACE)
 foreach(system ${HDISIM_SYSTEMS})

@@ -1,11 +1,8 @@
 // hdisim check CONFIG: validate a run config, and everything it implies, without
 // solving anything.
-#include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
-#include "hdisim/config/schema.hpp"
+#include "hdisim/results/case_results.hpp"
 
 namespace hdisim::cli {
 
@@ -26,15 +23,8 @@ CommandSpec spec() {
 int run(const ParsedArgs& args, std::ostream& out) {
   PluginRegistry registry = make_registry(args);
   const RunConfig config = load_run_config(args, registry);
-  SliderCase c = make_case(config, registry);
-  check_dynamic_start(config, c);
-  ResultDir::check_folder(config);
-  std::string summary;
-  for (const auto& s : plugin_sections()) {
-    const PluginChoice* c = config.plugin(s.kind);
-    summary += (summary.empty() ? "" : " ") + s.kind + "=" + (c ? c->name : std::string("off"));
-  }
-  out << args.positional(0) << ": ok\nplugins: " << summary << "\n";
+  const std::string plugins = check_results(config, registry);
+  out << args.positional(0) << ": ok\nplugins: " << plugins << "\n";
   return kExitOk;
 }
 

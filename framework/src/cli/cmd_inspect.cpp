@@ -6,7 +6,7 @@
 #include "hdisim/cli/command.hpp"
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
-#include "hdisim/config/loader.hpp"
+#include "hdisim/inspect/plugin_list.hpp"
 #include "hdisim/plugin/suggest.hpp"
 
 #define HDISIM_INSPECT_KINDS(X) \
@@ -67,14 +67,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
 
 RunConfig inspect_config(const std::string& kind, const std::string& model, const ParsedArgs& args,
                          PluginRegistry& registry) {
-  if (!registry.find(kind, model)) {
-    const auto valid = registry.names(kind);
-    throw PluginError("unknown " + kind + " model '" + model + "'" +
-                      did_you_mean_then(model, valid, "valid " + kind + " models: " + join(valid)));
-  }
-  std::vector<std::string> overrides;
-  for (const auto& s : args.values("set")) overrides.push_back(s.find('.') < s.find('=') ? s : kind + "." + s);
-  return load_config_text("[" + kind + "]\nmodel = \"" + model + "\"\n", "inspect", overrides, registry);
+  return plugin_config(kind, model, args.values("set"), registry);
 }
 
 Params inspect_plugin_params(const std::string& kind, const std::string& model, const ParsedArgs& args,

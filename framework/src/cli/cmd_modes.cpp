@@ -1,11 +1,8 @@
 // `hdisim modes CONFIG`: the slider's modes about its steady state, their damping and
 // a stability verdict, and the air film's dynamic coefficients (docs/physics/modes.md).
-#include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
-#include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
-#include "hdisim/io/plot.hpp"
-#include "hdisim/modes/modes_run.hpp"
+#include "hdisim/results/case_results.hpp"
 
 namespace hdisim::cli {
 namespace {
@@ -24,23 +21,9 @@ CommandSpec spec() {
 }
 
 int run(const ParsedArgs& args, std::ostream& out) {
-  auto registry = make_registry(args);
-  std::vector<std::string> extra;
-  if (const auto at = args.value("at")) extra.push_back("modes.at=" + *at);
-  RunConfig config = load_command_config(args, registry, "modes", extra);
-  if (const auto at = args.value("at")) config.origins["modes.at"] = {"--at " + *at, 0, 0};
-  ResultDir results(config, "modes");
-  return results.run([&] {
-    SliderCase c = make_case(config, registry, CaseUse::dynamic);
-    const ModesRun r = run_modes(c, config);
-    const auto dir = results.staging();
-    modes_json(r, c).write(dir / "modes.json");
-    write_film_coefficients(dir / "film_coefficients.csv", r.analysis);
-    if (c.output.plots) io::plot_modes(dir / "film_coefficients.csv", dir / "modes.json", dir / "modes.png");
-    out << modes_table(r, c) << "  wrote " << results.final_path("modes.json").string()
-        << ", film_coefficients.csv" << (c.output.plots ? " and modes.png" : "") << "\n";
-    return kExitOk;
-  });
+  ResultCommand how;
+  if (const auto at = args.value("at")) how.extra.push_back({"modes.at=" + *at, "--at " + *at});
+  return run_into_results(args, out, "modes", modes_results, how);
 }
 
 }  // namespace

@@ -77,28 +77,12 @@ int run(const ParsedArgs& args, std::ostream& out) {
   options.profile = args.value("profile").value_or("");
 
   if (args.flag("dry-run")) {
-    study::write_manifest(s, options);
-    out << file << ": " << s.cases.size() << " " << s.command << " cases, all checked (nothing run):\n";
-    for (const auto& c : s.cases) {
-      std::vector<std::string> values;
-      for (std::size_t a = 0; a < s.axes.size(); ++a) values.push_back(s.axes[a].column() + "=" + s.axes[a].shown[c.value[a]]);
-      out << "  " << c.id << ": " << join(values, " ") << "\n";
-    }
-    out << "command lines in " << (s.output_dir / "cases.json").string() << "\n";
+    study::dry_run(s, options, file, out);
     return kExitOk;
   }
   const study::Outcome r = study::run_study(s, options, out);
   if (r.interrupted) return kExitError;
-  if (r.failed || r.not_run) {
-    const std::string n = std::to_string(s.cases.size());
-    std::string what = r.failed ? std::to_string(r.failed) + " of " + n + " cases failed" : "";
-    if (r.not_run)
-      what += (r.failed ? " and " + std::to_string(r.not_run) : std::to_string(r.not_run) + " of " + n + " cases") +
-              " did not run";
-    throw std::runtime_error(what + (r.done ? "; the others are in results.csv" : "") +
-                             ". Rerun the same command to redo them.");
-  }
-  if (!r.collected) throw std::runtime_error("results.csv is incomplete: some metrics were not found (see above)");
+  if (const std::string error = study::outcome_error(s, r); !error.empty()) throw std::runtime_error(error);
   return kExitOk;
 }
 

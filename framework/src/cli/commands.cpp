@@ -1,22 +1,16 @@
 // The hdisim subcommand table.
 //
 // To add a command `hdisim frob`:
-//   1. Write framework/src/cli/cmd_frob.cpp (the build picks it up by itself) with
-//        #include "hdisim/cli/command.hpp"
-//        #include "hdisim/cli/run_options.hpp"   // if it reads a run config
-//        namespace hdisim::cli {
-//        namespace {
-//        CommandSpec spec() {
-//          CommandSpec s{"frob", "One-line summary.", "Longer description (optional)."};
-//          add_run_options(s);  // CONFIG, --set, -o/--output, --plugin-path
-//          s.options.push_back({"steps", 0, "N", "number of steps"});
-//          return s;
-//        }
-//        int run(const ParsedArgs& args, std::ostream& out) { ...; return kExitOk; }
-//        }  // namespace
-//        Command frob_command() { return {spec, run}; }
-//        }  // namespace hdisim::cli
-//   2. Add `X(frob)` to HDISIM_CLI_COMMANDS below, where `hdisim --help` should list it.
+//   1. Write its work as a framework call, in the system it belongs to (one that
+//      writes results into a folder: `int frob_results(config, registry, results, out)`
+//      beside the others in framework/include/hdisim/results/case_results.hpp).
+//   2. Write framework/src/cli/cmd_frob.cpp (the build picks it up by itself): a
+//      CommandSpec (add_run_options(s): CONFIG, --set, -o/--output, --plugin-path)
+//      and `int run(const ParsedArgs&, std::ostream& out)` that parses the arguments
+//      and makes that call, through run_into_results (cli/run_options.hpp) for a
+//      result-writing one; then `Command frob_command() { return {spec, run}; }`.
+//      cmd_steady.cpp is the pattern.
+//   3. Add `X(frob)` to HDISIM_CLI_COMMANDS below, where `hdisim --help` should list it.
 //
 // The dispatcher (cli.cpp) handles --help, parses options from the spec, and turns
 // exceptions into exit codes: UsageError -> 2, any other std::exception -> 1, each

@@ -1,8 +1,7 @@
 // hdisim inspect adhesion MODEL --h LIST: an adhesion plugin's pressure law as a CSV table.
-#include "hdisim/adhesion_model.hpp"
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
-#include "hdisim/config/reference.hpp"
+#include "hdisim/inspect/plugin_laws.hpp"
 
 namespace hdisim::cli {
 
@@ -14,10 +13,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   PluginRegistry registry = make_registry(args);
   auto adhesion = registry.create<AdhesionModel>(kind::adhesion, model,
                                                  inspect_plugin_params(kind::adhesion, model, args, registry));
-  std::vector<double> p(h.size());
-  adhesion->pressure(h, p, {});
-  out << "h_m,p_Pa\n";
-  for (std::size_t k = 0; k < h.size(); ++k) out << value_text(h[k]) << "," << value_text(p[k]) << "\n";
+  print_adhesion_table(*adhesion, h, out);
   return kExitOk;
 }
 

@@ -1,15 +1,9 @@
 // hdisim inspect contact MODEL --surface FILE (--load-N F | --approach-m D): a contact
 // plugin pressing two surfaces together, as one JSON object on stdout; with -o DIR
 // also contact.json, contact_fields.csv and contact_pressure.png.
-#include <cmath>
-#include <filesystem>
-
-#include "hdisim/loads/contact_probe.hpp"
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
-#include "hdisim/io/field_csv.hpp"
-#include "hdisim/io/json.hpp"
-#include "hdisim/io/plot.hpp"
+#include "hdisim/inspect/plugin_laws.hpp"
 
 namespace hdisim::cli {
 
@@ -37,35 +31,8 @@ int run(const ParsedArgs& args, std::ostream& out) {
   if (!r.report.converged)  // contact_at_* throw first; kept so no unconverged result is ever printed
     throw std::runtime_error("the contact model did not converge");
 
-  const Grid& g = surface.grid;
-  io::Json j;
-  j.set("model", model)
-      .set("surface", *surface_file)
-      .set("control", by_load ? "load" : "approach")
-      .set("force_N", r.force_N)
-      .set("approach_m", r.approach_m)
-      .set("contact_area_m2", r.report.real_area_m2)
-      .set("max_pressure_Pa", r.report.max_pressure_Pa)
-      .set("iterations", r.report.iterations)
-      .set("residual", r.report.residual)
-      .set("converged", r.report.converged)
-      .set("evaluations", r.evaluations)
-      .set("grid", std::vector<double>{double(g.nx()), double(g.ny())})
-      .set("cell_m", std::vector<double>{g.x_m[1] - g.x_m[0], g.y_m[1] - g.y_m[0]});
-  if (by_load) j.set("load_N", target);
-
-  if (const auto dir_arg = args.value("output")) {
-    const std::filesystem::path dir = *dir_arg;
-    std::filesystem::create_directories(dir);
-    std::vector<double> gap(surface.gap_m.size());
-    for (std::size_t k = 0; k < gap.size(); ++k) gap[k] = surface.gap_m[k] - r.approach_m + r.deformation_m[k];
-    const auto csv = dir / "contact_fields.csv";
-    io::write_field_csv(csv, g, {{"p_Pa", r.pressure_Pa}, {"gap_m", gap}, {"deformation_m", r.deformation_m}});
-    io::Json file = j;
-    file.set("fields", "contact_fields.csv");
-    file.write(dir / "contact.json");
-    io::plot_field(csv, "p_Pa", dir / "contact_pressure.png", "Contact pressure (" + model + ")", "p (MPa)", 1e-6);
-  }
+  const io::Json j = contact_probe_json(model, *surface_file, surface, r, by_load ? std::optional(target) : std::nullopt);
+  if (const auto dir = args.value("output")) write_contact_probe(*dir, model, j, surface, r);
   out << j.dump() << "\n";
   return kExitOk;
 }

@@ -1,11 +1,9 @@
 // hdisim inspect friction MODEL --p LIST --vx LIST [--vy LIST] [--h H]: a friction
 // plugin's traction law as a CSV table, one row per contact pressure and sliding velocity.
-#include <cmath>
-
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/reference.hpp"
-#include "hdisim/friction_law.hpp"
+#include "hdisim/inspect/plugin_laws.hpp"
 
 namespace hdisim::cli {
 
@@ -30,27 +28,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   auto law = registry.create<FrictionLaw>(kind::friction, model,
                                           inspect_plugin_params(kind::friction, model, args, registry));
 
-  // Every pressure with every velocity, in one field-wise call as the solver makes it.
-  std::vector<double> pc, sx, sy;
-  for (double pk : p)
-    for (std::size_t k = 0; k < vx.size(); ++k) {
-      pc.push_back(pk);
-      sx.push_back(vx[k]);
-      sy.push_back(vy[k]);
-    }
-  const std::vector<double> spacing(pc.size(), h[0]);
-  std::vector<double> tx(pc.size()), ty(pc.size());
-  law->traction({pc, sx, sy, spacing}, tx, ty);
-  for (std::size_t k = 0; k < pc.size(); ++k)
-    if (!std::isfinite(tx[k]) || !std::isfinite(ty[k]))
-      throw std::invalid_argument("friction law '" + model + "' gives a non-finite traction at p = " +
-                                  value_text(pc[k]) + " Pa, v = (" + value_text(sx[k]) + ", " + value_text(sy[k]) +
-                                  ") m/s");
-  out << "p_Pa,vx_m_s,vy_m_s,tx_Pa,ty_Pa\n";
-  // + 0.0: no traction prints as 0, not as the -0 of a law's -mu p v / |v| at v = 0.
-  for (std::size_t k = 0; k < pc.size(); ++k)
-    out << value_text(pc[k]) << "," << value_text(sx[k]) << "," << value_text(sy[k]) << ","
-        << value_text(tx[k] + 0.0) << "," << value_text(ty[k] + 0.0) << "\n";
+  print_friction_table(*law, model, p, vx, vy, h[0], out);
   return kExitOk;
 }
 

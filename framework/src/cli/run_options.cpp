@@ -68,6 +68,29 @@ RunConfig load_command_config(const ParsedArgs& args, PluginRegistry& registry, 
   }
 }
 
+int run_into_results(const ParsedArgs& args, const std::string& command, const ResultBody& body,
+                     const ResultCommand& how) {
+  PluginRegistry registry = make_registry(args);
+  std::vector<std::string> extra;
+  for (const auto& k : how.extra) extra.push_back(k.override_text);
+  RunConfig config = load_command_config(args, registry, command, extra);
+  for (const auto& k : how.extra) config.origins[k.override_text.substr(0, k.override_text.find('='))] = {k.origin, 0, 0};
+  ResultDir results(config, command);
+  if (how.lock) results.lock();
+  if (how.keep_earlier) results.keep_earlier_results();
+  return results.run([&] { return body(config, registry, results); });
+}
+
+int run_into_results(const ParsedArgs& args, std::ostream& out, const std::string& command, CaseBody body,
+                     const ResultCommand& how) {
+  return run_into_results(
+      args, command,
+      [&](const RunConfig& config, const PluginRegistry& registry, ResultDir& results) {
+        return body(config, registry, results, out);
+      },
+      how);
+}
+
 namespace {
 // A word as a POSIX shell reads it back: as is when it holds only safe characters.
 std::string shell_word(const std::string& s) {

@@ -13,7 +13,7 @@ namespace hdisim::study {
 
 namespace {
 
-// The surface physics' entries of a pressure or steady result (cli/case_output.cpp).
+// The surface physics' entries of a pressure or steady result (results/case_output.cpp).
 const std::vector<std::string> kSurface = {
     "contact_model", "contact_load_N", "contact_area_m2", "max_contact_pressure_Pa", "contact_solver.converged",
     "contact_solver.iterations", "contact_solver.residual", "adhesion_model", "adhesion_load_N", "adhesion_area_m2",
@@ -76,7 +76,7 @@ std::string names(const Node& n) {
 }  // namespace
 
 const std::vector<std::string>& result_schema(const std::string& command) {
-  // cmd_steady.cpp, cmd_pressure.cpp and cmd_run.cpp write these.
+  // results/steady_results.cpp, pressure_results.cpp and run_results.cpp write these.
   static const std::vector<std::string> steady = with_surface(
       {"converged", "fh_tec_m", "fh_min_m", "fh_min_location_m[n]", "fh_transducer_m", "transducer_m[n]", "pitch_rad",
        "roll_rad", "air_load_N", "preload_N", "center_of_pressure_m[n]", "shear_force_N[n]", "shear_yaw_moment_N_m",

@@ -48,4 +48,17 @@ struct DynamicRunResult {
 
 DynamicRunResult run_dynamics(SliderCase& c, const DynamicRunSetup& setup);
 
+// A run ready to start: the case built for dynamics (CaseUse::dynamic) and its setup
+// from the config's [dynamics] and [steady] sections, writing into `output_dir`. What
+// `hdisim run`, a design loop and a Python binding call (a study's cases are `hdisim
+// run` processes); add `interrupt` and `on_step` to the setup, then run_dynamics(run.c,
+// run.setup). A fresh run checks its start first (check_dynamic_start: the start's
+// spacing against the ABS and the disk); a resumed one starts from its checkpoint.
+struct DynamicRun {
+  SliderCase c;
+  DynamicRunSetup setup;
+};
+DynamicRun make_run(const RunConfig& config, const PluginRegistry& registry, const std::filesystem::path& output_dir,
+                    bool resume = false);
+
 }  // namespace hdisim

@@ -6,17 +6,15 @@
 // it marked as diagnostics (histories), and removes the files an earlier run of the
 // same command left in that folder, so nothing there reads as this run's result.
 //
-//   int run(const ParsedArgs& args, std::ostream& out) {
-//     ...  const RunConfig config = load_run_config(args, registry);
-//     ResultDir results(config, "steady");       // refuses an output path that is a file
-//     return results.run([&] {
-//       const std::filesystem::path dir = results.staging();   // write everything here
-//       results.keep_on_failure("steady_history.csv");          // a diagnostic, kept either way
-//       ...; if (bad) throw RunFailure("no_equilibrium", "steady: ...", io::Json().set("iterations", n));
-//       out << "wrote " << results.final_path("steady.json").string() << "\n";
-//       return kExitOk;
-//     });
-//   }
+//   ResultDir results(config, "steady");       // refuses an output path that is a file
+//   return results.run([&] {                   // the CLI: run_into_results (cli/run_options.hpp)
+//     const std::filesystem::path dir = results.staging();   // write everything here
+//     results.keep_on_failure("steady_history.csv");          // a diagnostic, kept either way
+//     ...; if (bad) throw RunFailure("no_equilibrium", "steady: ...", io::Json().set("iterations", n));
+//     out << "wrote " << results.final_path("steady.json").string() << "\n";
+//     return 0;
+//   });
+// (results/case_results.hpp: the commands' bodies, each run this way.)
 //
 // The files of each command's last run are listed in OUTPUT/.hdisim_<command>_files
 // (one name per line): only those are ever removed, never a file hdisim did not write.

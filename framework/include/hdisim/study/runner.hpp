@@ -38,11 +38,19 @@ struct Outcome {
 // Writes DIR/cases.json and the case folders' command lines (without running anything).
 void write_manifest(const Study& study, const RunOptions& options);
 
+// `hdisim study --dry-run`: writes the manifest and lists the cases (each with its
+// axis values) on `out`, running nothing. `file`: the study file, as the user named it.
+void dry_run(const Study& study, const RunOptions& options, const std::string& file, std::ostream& out);
+
 // Runs the cases that are not done yet, printing progress ("2 of 3 cases done, 1
 // running, 0 failed") to `out`, reports each failed case with its log's last lines,
 // then collects results.csv and the figures. Throws std::runtime_error when the
 // engine cannot run at all (Snakemake missing, a locked folder).
 Outcome run_study(const Study& study, const RunOptions& options, std::ostream& out);
+
+// What a study that did not finish says (failed or not-run cases, an incomplete
+// results.csv), "" when it did.
+std::string outcome_error(const Study& study, const Outcome& outcome);
 
 // `hdisim compare`: results.csv and the overlay figures of runs made by hand (folders
 // holding summary.json, steady.json or pressure.json, all of one kind). Empty
