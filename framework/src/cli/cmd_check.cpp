@@ -9,15 +9,14 @@ namespace hdisim::cli {
 namespace {
 
 CommandSpec spec() {
-  CommandSpec s{"check", "Validate a run config without running it.",
-                "Reads CONFIG with the --set overrides, checks every section and plugin table\n"
-                "against the declarations, then does everything a run does short of solving:\n"
-                "creates each chosen plugin (so its own cross-parameter checks run), reads and\n"
-                "checks the ABS file, builds the grid and the solver, checks the bearing\n"
-                "numbers the inputs imply and that the output folder can be one. Prints\n"
-                "\"CONFIG: ok\" and the chosen plugins."};
-  add_run_options(s);
-  return s;
+  return with_run_options(
+      {"check", "Validate a run config without running it.",
+       "Reads CONFIG with the --set overrides, checks every section and plugin table\n"
+       "against the declarations, then does everything a run does short of solving:\n"
+       "creates each chosen plugin (so its own cross-parameter checks run), reads and\n"
+       "checks the ABS file, builds the grid and the solver, checks the bearing\n"
+       "numbers the inputs imply and that the output folder can be one. Prints\n"
+       "\"CONFIG: ok\" and the chosen plugins."});
 }
 
 int run(const ParsedArgs& args, std::ostream& out) {

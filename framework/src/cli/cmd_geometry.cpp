@@ -8,11 +8,10 @@ namespace hdisim::cli {
 namespace {
 
 CommandSpec spec() {
-  CommandSpec s{"geometry", "Draw the ABS: recess depth on the config's grid (CSV and PNG).",
-                "Builds the [grid] for the [slider] abs file and writes OUTPUT/geometry.csv (x_m, y_m, depth_m per "
-                "node) and, when [output] plots is on, OUTPUT/geometry.png."};
-  add_run_options(s);
-  return s;
+  return with_run_options(
+      {"geometry", "Draw the ABS: recess depth on the config's grid (CSV and PNG).",
+       "Builds the [grid] for the [slider] abs file and writes OUTPUT/geometry.csv (x_m, y_m, depth_m per "
+       "node) and, when [output] plots is on, OUTPUT/geometry.png."});
 }
 
 int run(const ParsedArgs& args, std::ostream& out) {

@@ -7,11 +7,10 @@ namespace hdisim::cli {
 namespace {
 
 CommandSpec spec() {
-  CommandSpec s{"pressure", "Solve the air bearing at a fixed attitude ([attitude] fh_m, pitch_rad, roll_rad).",
-                "Writes OUTPUT/pressure.json (load, centre of pressure, minimum spacing, solver figures), "
-                "OUTPUT/pressure_fields.csv (pressure, spacing, depth and shear per node) and PNG maps."};
-  add_run_options(s);
-  return s;
+  return with_run_options(
+      {"pressure", "Solve the air bearing at a fixed attitude ([attitude] fh_m, pitch_rad, roll_rad).",
+       "Writes OUTPUT/pressure.json (load, centre of pressure, minimum spacing, solver figures), "
+       "OUTPUT/pressure_fields.csv (pressure, spacing, depth and shear per node) and PNG maps."});
 }
 
 int run(const ParsedArgs& args, std::ostream& out) {

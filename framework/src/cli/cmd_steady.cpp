@@ -8,13 +8,12 @@ namespace hdisim::cli {
 namespace {
 
 CommandSpec spec() {
-  CommandSpec s{"steady", "Find the steady flying attitude (spacing, pitch, roll) for the suspension's static load.",
-                "Starts from [attitude] and balances the air-bearing force and moments against the [suspension] "
-                "plugin's preload and torques about the load point. Writes OUTPUT/steady.json (attitude, "
-                "flying heights, loads, 3x3 air-bearing stiffness), OUTPUT/steady_history.csv, "
-                "OUTPUT/steady_fields.csv and PNG maps, and prints a summary."};
-  add_run_options(s);
-  return s;
+  return with_run_options(
+      {"steady", "Find the steady flying attitude (spacing, pitch, roll) for the suspension's static load.",
+       "Starts from [attitude] and balances the air-bearing force and moments against the [suspension] "
+       "plugin's preload and torques about the load point. Writes OUTPUT/steady.json (attitude, "
+       "flying heights, loads, 3x3 air-bearing stiffness), OUTPUT/steady_history.csv, "
+       "OUTPUT/steady_fields.csv and PNG maps, and prints a summary."});
 }
 
 int run(const ParsedArgs& args, std::ostream& out) {

@@ -24,6 +24,11 @@ void add_run_options(CommandSpec& spec) {
   add_plugin_path_option(spec);
 }
 
+CommandSpec with_run_options(CommandSpec spec) {
+  add_run_options(spec);
+  return spec;
+}
+
 PluginRegistry make_registry(const ParsedArgs& args) {
   PluginRegistry registry = PluginRegistry::with_defaults();
   for (const auto& dir : args.values("plugin-path")) registry.scan(dir);

@@ -2,7 +2,7 @@
 // that solve one): CONFIG, --set SECTION.KEY=VALUE (repeatable), -o/--output DIR
 // (overrides [output] dir), --plugin-path DIR (repeatable, scanned after the built-in
 // folder and $HDISIM_PLUGIN_PATH). Use them so all commands agree:
-//   CommandSpec spec() { CommandSpec s{"steady", "...", "..."}; add_run_options(s); return s; }
+//   CommandSpec spec() { return with_run_options({"steady", "...", "..."}); }
 //   int run(const ParsedArgs& args, std::ostream& out) {
 //     return run_into_results(args, "steady", [&](const RunConfig& c, const PluginRegistry& r, ResultDir& d) {
 //       return steady_results(c, r, d, out);  // results/case_results.hpp
@@ -27,6 +27,8 @@ void add_plugin_path_option(CommandSpec& spec);
 void add_set_option(CommandSpec& spec, const std::string& value_name, const std::string& help);
 // CONFIG positional, --set, -o/--output, --plugin-path.
 void add_run_options(CommandSpec& spec);
+// `spec` with them added.
+CommandSpec with_run_options(CommandSpec spec);
 
 // Built-in plugins, $HDISIM_PLUGIN_PATH, then each --plugin-path.
 PluginRegistry make_registry(const ParsedArgs& args);
