@@ -3,6 +3,7 @@
 // lists (and "none" for the physics that may be off) is one override away from
 // configs/femto_mtp.toml, and the config's tables of the unused models are all valid.
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 
 #include <map>
 #include <set>
@@ -34,6 +35,7 @@ std::map<std::string, std::set<std::string>> listed_plugins() {
 }
 
 TEST(ModelSwap, EveryBuiltInModelIsOneSetAwayFromTheShippedConfig) {
+  HDISIM_RELEASE_ONLY();
   const auto plugins = listed_plugins();
   std::size_t checked = 0;
   for (const auto& section : hdisim::plugin_sections()) {

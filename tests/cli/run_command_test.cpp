@@ -3,6 +3,7 @@
 // end of a finished run, in contact at the flying spacing), a failed resume that keeps
 // the results it was continuing, and a diverging run that keeps its history and says why.
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 #include <signal.h>
 #include <unistd.h>
 
@@ -292,6 +293,7 @@ TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
 // repeats the uninterrupted run. (Resuming solved a film at rest from ambient pressure
 // first, which does not converge in contact: residual 29 at 129^2.)
 TEST(RunCommand, ResumesPastTheEndOfAFinishedRunInContact) {
+  HDISIM_RELEASE_ONLY();
   const fs::path dir = fresh("contactresume");
   const std::vector<std::string> args{"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "--set",
                                       "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.start_fh_offset_m=0",

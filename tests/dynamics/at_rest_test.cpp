@@ -6,6 +6,7 @@
 // docs/physics/modes.md), so without numerical damping that mode grows out of
 // round-off, which is a property of the discrete film, not a drift.
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -54,6 +55,7 @@ newmark_beta = 0.3025
 }
 
 TEST(DynamicsAtRest, TheSteadyAttitudeDoesNotDrift) {
+  HDISIM_RELEASE_ONLY();
   test::TestCase tc(mtp_config(41));
   const SteadyResult s = solve_steady(steady_problem(tc.c), tc.c.attitude, SteadyOptions{1e-7, 40, false, true, 30});
   ASSERT_TRUE(s.converged) << s.failure;

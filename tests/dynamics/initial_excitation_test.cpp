@@ -7,6 +7,7 @@
 // decays and which without it keeps its amplitude (seed Sec. 4.1); the vertical and
 // pitch histories show the air-bearing modes, hundreds of kHz.
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -65,6 +66,7 @@ void maxima(const std::vector<double>& t, const std::vector<double>& x, std::vec
 }
 
 TEST(InitialExcitation, InPlaneModeAtTheSuspensionFrequencyDecaysOnlyWithDamping) {
+  HDISIM_RELEASE_ONLY();
   const double k = 1316.0;  // configs/femto_mtp.toml [suspension] stiffness_x_N_m
   for (double damping : {0.0, 2.76e-3}) {
     const SeedRun r = run_seed(damping > 0 ? "damped" : "undamped", damping);

@@ -3,6 +3,7 @@
 // modes of the micro-trailing-pad slider against a time-domain run released from its
 // steady state (frequencies and growth rates from the run's history).
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 
 #include <cmath>
 #include <complex>
@@ -130,6 +131,7 @@ std::string mtp(const std::string& extra = "") {
 // the growth or decay rates (to 10 %) that a run released from the steady state shows
 // (generalized-alpha without numerical damping, BDF2 film, dt 1e-8 s: omega dt <= 0.03).
 TEST(Modes, AgreeWithTheFreeResponseOfARun) {
+  HDISIM_RELEASE_ONLY();
   const Analysis a(mtp());
   const Mode *p1 = a.find("first pitch"), *r1 = a.find("roll"), *p2 = a.find("second pitch");
   ASSERT_TRUE(p1 && r1 && p2);
@@ -230,6 +232,7 @@ struct PlaneModes {
 // frequency and 5 % in damping; without it, the roll's damping (carried by the edge
 // layers at the sides) is half what it should be (docs/physics/modes.md).
 TEST(Modes, EdgeLayerClusteringResolvesTheAirBearingModesDamping) {
+  HDISIM_RELEASE_ONLY();
   const PlaneModes fine(plane(129, 1e6)), coarse(plane(65, 1e6)), bare(plane(65, 0));
   for (const char* name : {"first pitch", "roll", "second pitch"}) {
     const Mode &f = fine.mode(name), &c = coarse.mode(name), &b = bare.mode(name);
@@ -246,14 +249,15 @@ TEST(Modes, EdgeLayerClusteringResolvesTheAirBearingModesDamping) {
 // The system shall give the same modes for the same case every time, with the
 // solver's threads on: the film's factorisations once ran side by side and UMFPACK
 // from two threads gave run-to-run different factors (a basis of 251 to 457 vectors
-// where one thread takes 142, on this case).
+// where one thread takes 142, on this case). The products over the film's basis run
+// on the solver's threads by fixed row blocks, so one thread gives the same bits.
 TEST(Modes, TheSameCaseGivesTheSameModes) {
+  HDISIM_RELEASE_ONLY();
   PluginRegistry registry = builtin_registry();
-  const RunConfig config =
-      load_config(std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml",
-                  {"grid.nx=129", "grid.ny=129", "solver.threads=2", "output.plots=false"}, registry);
+  const std::string path = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
   std::vector<ModesRun> runs;
-  for (int k = 0; k < 3; ++k) {
+  for (const char* threads : {"solver.threads=2", "solver.threads=2", "solver.threads=1"}) {
+    const RunConfig config = load_config(path, {"grid.nx=129", "grid.ny=129", threads, "output.plots=false"}, registry);
     SliderCase c = make_case(config, registry, CaseUse::dynamic);
     runs.push_back(run_modes(c, config));
   }

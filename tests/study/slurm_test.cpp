@@ -5,6 +5,7 @@
 // without root, or without Debian's slurm-wlm and munge, the test is reported as
 // SKIPPED with the reason, never as passed.
 #include <gtest/gtest.h>
+#include "../support/release_only.hpp"
 #include <signal.h>
 #include <unistd.h>
 
@@ -60,6 +61,7 @@ pid_t pid_in(const fs::path& pid_file) {
 }
 
 TEST(StudySlurm, TheThreeCaseStudyRunsAsJobsOfASingleNodeCluster) {
+  HDISIM_RELEASE_ONLY();
   if (::geteuid() != 0)
     GTEST_SKIP() << "NOT RUN: starting slurmd and munged needs root; run the suite as root (CI does) to test "
                     "`hdisim study --slurm`";
@@ -105,6 +107,7 @@ TEST(StudySlurm, TheThreeCaseStudyRunsAsJobsOfASingleNodeCluster) {
 // time limit would) is reported and the other cases still run; the same command again
 // runs that case only and completes the study, the finished cases untouched.
 TEST(StudySlurm, ACaseCancelledMidRunIsRedoneByTheRerun) {
+  HDISIM_RELEASE_ONLY();
   if (::geteuid() != 0)
     GTEST_SKIP() << "NOT RUN: starting slurmd and munged needs root; run the suite as root (CI does) to test "
                     "a cancelled Slurm job";

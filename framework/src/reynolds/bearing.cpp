@@ -569,6 +569,7 @@ struct BearingSolver::Impl {
       for (int r = 0; r < 3; ++r) m->rows[3 + r][k] = gs[r][nd];
     }
     m->symbolic = std::make_unique<ComplexSymbolic>(w.J.n1, w.J.n2);
+    m->team = std::make_unique<Team>(opt.threads);
     m->build();
     return FilmResponse(std::move(m));
   }

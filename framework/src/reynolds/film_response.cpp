@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "film_response_impl.hpp"
+#include "parallel.hpp"
 
 namespace hdisim {
 
@@ -38,7 +39,43 @@ namespace {
 constexpr std::size_t kKeptFactors = 8;
 constexpr int kMaxMoments = 10;
 
+// The products over the basis's n rows go by fixed blocks of rows, whichever team
+// member takes a block, and sums over blocks are added in block order: results are
+// bitwise the same for any team size (as the solver's, parallel.hpp).
+constexpr Eigen::Index kRowBlock = 8192;
+
+Eigen::Index row_blocks(Eigen::Index n) { return (n + kRowBlock - 1) / kRowBlock; }
+
 }  // namespace
+
+Eigen::MatrixXd FilmResponse::Impl::inner(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& B) const {
+  const Eigen::Index nb = row_blocks(A.rows());
+  std::vector<Eigen::MatrixXd> part(static_cast<std::size_t>(nb));
+  team->for_each(std::size_t(nb), [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      const Eigen::Index i0 = Eigen::Index(b) * kRowBlock, m = std::min(kRowBlock, A.rows() - i0);
+      part[b].noalias() = A.middleRows(i0, m).transpose() * B.middleRows(i0, m);
+    }
+  });
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(A.cols(), B.cols());
+  for (const auto& p : part) sum += p;
+  return sum;
+}
+
+void FilmResponse::Impl::subtract_product(Eigen::Ref<Eigen::MatrixXd> C, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& M) const {
+  team->for_each(std::size_t(row_blocks(A.rows())), [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+      const Eigen::Index i0 = Eigen::Index(b) * kRowBlock, m = std::min(kRowBlock, A.rows() - i0);
+      C.middleRows(i0, m).noalias() -= A.middleRows(i0, m) * M;
+    }
+  });
+}
+
+void FilmResponse::Impl::project_out(Eigen::Ref<Eigen::MatrixXd> W, const Eigen::Ref<const Eigen::MatrixXd>& Q) const {
+  subtract_product(W, Q, inner(Q, W));
+}
 
 void FilmResponse::Impl::add_shifts(const std::vector<cd>& s_new) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -90,12 +127,29 @@ void FilmResponse::Impl::add_moments(const std::vector<std::size_t>& which, int 
   extend(std::move(vectors));
 }
 
+FilmResponse::Impl::Basis::~Basis() {
+  if (p_) reynolds::HugePageAllocator<double>().deallocate(p_, std::size_t(rows_ * cap_));
+}
+
+void FilmResponse::Impl::Basis::reserve(Eigen::Index rows, Eigen::Index cols, Eigen::Index used) {
+  if (cols <= cap_ && rows == rows_) return;
+  reynolds::HugePageAllocator<double> alloc;
+  double* grown = alloc.allocate(std::size_t(rows * cols));
+  if (used > 0) std::copy(p_, p_ + used * rows, grown);
+  if (p_) alloc.deallocate(p_, std::size_t(rows_ * cap_));
+  p_ = grown;
+  rows_ = rows;
+  cap_ = cols;
+}
+
 void FilmResponse::Impl::extend(std::vector<Eigen::VectorXd> add) {
   const auto t0 = std::chrono::steady_clock::now();
-  // Block classical Gram-Schmidt twice against the basis (two matrix products over V
-  // per call instead of four matrix-vector passes per vector), then twice within the
-  // new block; parts that the basis already spans to 1e-10 are dropped (the higher
-  // Taylor coefficients soon are).
+  // Block classical Gram-Schmidt, twice, in chunks of a few vectors: each chunk against
+  // the basis so far (matrix products over V), then vector by vector within the chunk
+  // (matrix-vector products over a chunk that stays in cache; done over a whole block
+  // of ~60 vectors these passes cost more than everything else). Parts that the basis
+  // already spans to 1e-10 are dropped (the higher Taylor coefficients soon are).
+  constexpr Eigen::Index kChunk = 12;
   const Eigen::Index r0 = r;
   Eigen::MatrixXd W(n, Eigen::Index(add.size()));
   Eigen::Index w = 0;
@@ -103,58 +157,72 @@ void FilmResponse::Impl::extend(std::vector<Eigen::VectorXd> add) {
     const double norm0 = v.norm();
     if (norm0 > 0 && std::isfinite(norm0)) W.col(w++) = v / norm0;
   }
-  W.conservativeResize(Eigen::NoChange, w);
-  for (int pass = 0; pass < 2 && r0 > 0; ++pass) W.noalias() -= V() * (V().transpose() * W);
-  if (Vs.cols() < r0 + w) {
-    const Eigen::Index cap = std::max<Eigen::Index>(2 * Vs.cols(), r0 + w);
-    Eigen::MatrixXd grown(n, cap), grown_j(n, cap);
-    if (r0 > 0) {  // (an empty Vs has no rows yet)
-      grown.leftCols(r0) = V();
-      grown_j.leftCols(r0) = JV();
+  if (basis.capacity() < r0 + w) {
+    const Eigen::Index usual = Eigen::Index(std::min(opt.max_shifts, 8)) * kMaxMoments * 6;
+    basis.reserve(Eigen::Index(n), std::max({usual, 2 * basis.capacity(), r0 + w}), r0);
+  }
+  for (Eigen::Index c0 = 0; c0 < w; c0 += kChunk) {
+    auto Wc = W.middleCols(c0, std::min(kChunk, w - c0));
+    const Eigen::Index rb = r;
+    for (int pass = 0; pass < 2 && rb > 0; ++pass) project_out(Wc, V());
+    for (Eigen::Index j = 0; j < Wc.cols(); ++j) {
+      auto v = basis.cols(r, 1).col(0);
+      v = Wc.col(j);
+      const double before = v.norm();
+      const auto chunk = basis.cols(rb, r - rb);
+      for (int pass = 0; pass < 2 && r > rb; ++pass) project_out(v, chunk);
+      // Against the whole basis before the chunk once more when the chunk's own
+      // projection took most of it (the first passes were then not enough).
+      if (v.norm() < 0.5 * before && rb > 0) project_out(v, basis.cols(0, rb));
+      const double left = v.norm();
+      if (left < 1e-10) continue;
+      v /= left;
+      ++r;
     }
-    Vs.swap(grown);
-    JVs.swap(grown_j);
   }
-  for (Eigen::Index j = 0; j < w; ++j) {
-    Eigen::VectorXd v = W.col(j);
-    const double before = v.norm();
-    for (int pass = 0; pass < 2 && r > r0; ++pass)
-      v.noalias() -= Vs.middleCols(r0, r - r0) * (Vs.middleCols(r0, r - r0).transpose() * v);
-    // Against the whole old basis once more when the block's own projection took
-    // most of it (the first passes were then not enough).
-    if (v.norm() < 0.5 * before && r0 > 0) v.noalias() -= Vs.leftCols(r0) * (Vs.leftCols(r0).transpose() * v);
-    const double left = v.norm();
-    if (left < 1e-10) continue;
-    Vs.col(r++) = v / left;
-  }
-  for (Eigen::Index j = r0; j < r; ++j) apply(J, Vs.col(j).data(), JVs.col(j).data());
-  // Projections: only the new rows and columns.
-  const Eigen::Map<const Eigen::VectorXd> Dm(D.data(), Eigen::Index(n));
-  const auto Vn = Vs.middleCols(r0, r - r0), JVn = JVs.middleCols(r0, r - r0);
-  ss.Jr.conservativeResize(r, r);
-  ss.Dr.conservativeResize(r, r);
-  if (r0 > 0) {
-    ss.Jr.topRightCorner(r0, r - r0) = Vs.leftCols(r0).transpose() * JVn;
-    ss.Jr.bottomLeftCorner(r - r0, r0) = Vn.transpose() * JVs.leftCols(r0);
-    ss.Dr.topRightCorner(r0, r - r0) = Vs.leftCols(r0).transpose() * (Dm.asDiagonal() * Vn);
-    ss.Dr.bottomLeftCorner(r - r0, r0) = ss.Dr.topRightCorner(r0, r - r0).transpose();
-  }
-  ss.Jr.bottomRightCorner(r - r0, r - r0) = Vn.transpose() * JVn;
-  ss.Dr.bottomRightCorner(r - r0, r - r0) = Vn.transpose() * (Dm.asDiagonal() * Vn);
-  ss.Br.conservativeResize(r, 3);
-  ss.Gr.conservativeResize(r, 3);
-  for (int c = 0; c < 3; ++c) {
-    ss.Br.col(c).tail(r - r0) = Vn.transpose() * Eigen::Map<const Eigen::VectorXd>(Ra[c].data(), Eigen::Index(n));
-    ss.Gr.col(c).tail(r - r0) = Vn.transpose() * Eigen::Map<const Eigen::VectorXd>(G[c].data(), Eigen::Index(n));
-  }
-  ss.Cr.conservativeResize(6, r);
-  for (int row = 0; row < 6; ++row)
-    ss.Cr.row(row).tail(r - r0) = Eigen::Map<const Eigen::VectorXd>(rows[row].data(), Eigen::Index(n)).transpose() * Vn;
-  ss.Fa = Fa;
+  project(r0);
   shifts.clear();
   for (const Shift& e : expansion) shifts.push_back(e.s);
   make_schur_form();
   wall_s += seconds_since(t0);
+}
+
+void FilmResponse::Impl::project(Eigen::Index r0) {
+  // Only the new rows and columns, in two products: V^T [J Vn, J^T Vn, D Vn] gives
+  // Jr's new columns, its new rows (Vn^T J V = (V^T J^T Vn)^T) and Dr's new columns;
+  // Vn^T [Ra G rows] gives Br, Gr and Cr.
+  const Eigen::Index k = r - r0;
+  const auto Vn = basis.cols(r0, k);
+  Eigen::MatrixXd Z(n, 3 * k);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const std::span<const double> v(Vn.col(j).data(), n);
+    J.apply(v, std::span<double>(Z.col(j).data(), n));
+    J.apply_transposed(v, std::span<double>(Z.col(k + j).data(), n));
+    for (std::size_t q = 0; q < n; ++q) Z(Eigen::Index(q), 2 * k + j) = D[q] * v[q];
+  }
+  const Eigen::MatrixXd P = inner(V(), Z);  // r x 3k
+  ss.Jr.conservativeResize(r, r);
+  ss.Dr.conservativeResize(r, r);
+  ss.Jr.rightCols(k) = P.leftCols(k);
+  ss.Jr.bottomLeftCorner(k, r0) = P.block(0, k, r0, k).transpose();
+  ss.Dr.rightCols(k) = P.rightCols(k);
+  ss.Dr.bottomLeftCorner(k, r0) = P.block(0, 2 * k, r0, k).transpose();
+  if (RaG.cols() == 0) {
+    RaG.resize(Eigen::Index(n), 12);
+    for (int c = 0; c < 3; ++c) {
+      RaG.col(c) = Eigen::Map<const Eigen::VectorXd>(Ra[c].data(), Eigen::Index(n));
+      RaG.col(3 + c) = Eigen::Map<const Eigen::VectorXd>(G[c].data(), Eigen::Index(n));
+    }
+    for (int row = 0; row < 6; ++row) RaG.col(6 + row) = Eigen::Map<const Eigen::VectorXd>(rows[row].data(), Eigen::Index(n));
+  }
+  const Eigen::MatrixXd Q = inner(Vn, RaG);  // k x 12
+  ss.Br.conservativeResize(r, 3);
+  ss.Gr.conservativeResize(r, 3);
+  ss.Cr.conservativeResize(6, r);
+  ss.Br.bottomRows(k) = Q.leftCols(3);
+  ss.Gr.bottomRows(k) = Q.middleCols(3, 3);
+  ss.Cr.rightCols(k) = Q.rightCols(6).transpose();
+  ss.Fa = Fa;
 }
 
 long FilmResponse::Impl::nearest(cd s) const {
@@ -222,13 +290,16 @@ FilmLoads FilmResponse::Impl::reduced_loads(cd s) const {
 Eigen::MatrixXcd FilmResponse::Impl::reduced(cd s) const { return -(X * triangular(s)); }
 
 double FilmResponse::Impl::residual(cd s) const {
-  // (J + sD) V x + Ra + s G per attitude column, with J V = JV and D diagonal: the six
-  // real and imaginary parts in one pass over V and one over JV.
+  // (J + sD) V x + Ra + s G per attitude column, D diagonal: the six real and
+  // imaginary parts in one pass over V, then J applied to each.
   const Eigen::MatrixXcd x = reduced(s);
   Eigen::MatrixXd xs(r, 6);
   xs.leftCols(3) = x.real();
   xs.rightCols(3) = x.imag();
-  const Eigen::MatrixXd Vx = V() * xs, JVx = JV() * xs;
+  Eigen::MatrixXd Vx = Eigen::MatrixXd::Zero(Eigen::Index(n), 6);
+  subtract_product(Vx, V(), -xs);
+  Eigen::MatrixXd JVx(Eigen::Index(n), 6);
+  for (int c = 0; c < 6; ++c) apply(J, Vx.col(c).data(), JVx.col(c).data());
   const Eigen::Map<const Eigen::VectorXd> Dm(D.data(), Eigen::Index(n));
   const double sr = s.real(), si = s.imag();
   double worst = 0;

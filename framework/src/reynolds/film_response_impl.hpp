@@ -7,8 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include "big_vector.hpp"
 #include "complex_direct.hpp"
 #include "hdisim/reynolds/film_response.hpp"
+#include "parallel.hpp"
 #include "stencil.hpp"
 
 namespace hdisim {
@@ -33,13 +35,33 @@ struct FilmResponse::Impl {
   };
   std::vector<Shift> expansion;
 
-  // The orthonormal basis and J times it: the first r columns of storage grown by
-  // doubling (each column is n doubles; reallocating them at every step cost more
-  // than the projections).
-  Eigen::MatrixXd Vs, JVs;
+  // The orthonormal basis: the first r columns (n doubles each) of one allocation on
+  // huge pages, sized at the start for what the shift and moment budget usually adds,
+  // so that it is seldom copied; pages are touched only as columns are written. J V is
+  // not kept: J^T applied to the new columns gives the projections (less memory and
+  // fewer page faults, which cost more than the products in a virtual machine).
+  class Basis {
+   public:
+    Basis() = default;
+    Basis(const Basis&) = delete;
+    Basis& operator=(const Basis&) = delete;
+    ~Basis();
+    // Room for `cols` columns of `rows` doubles, keeping the first `used`.
+    void reserve(Eigen::Index rows, Eigen::Index cols, Eigen::Index used);
+    Eigen::Map<Eigen::MatrixXd> cols(Eigen::Index first, Eigen::Index count) { return {p_ + first * rows_, rows_, count}; }
+    Eigen::Map<const Eigen::MatrixXd> cols(Eigen::Index first, Eigen::Index count) const {
+      return {p_ + first * rows_, rows_, count};
+    }
+    Eigen::Index capacity() const { return cap_; }
+
+   private:
+    double* p_ = nullptr;
+    Eigen::Index rows_ = 0, cap_ = 0;
+  };
+  Basis basis;
   Eigen::Index r = 0;
-  auto V() const { return Vs.leftCols(r); }
-  auto JV() const { return JVs.leftCols(r); }
+  auto V() const { return basis.cols(0, r); }
+  Eigen::MatrixXd RaG;  // n x 12: Ra and G per attitude, then the load rows (for the projections)
   // The reduced operator in Schur form, so that each s costs a triangular solve
   // (O(r^2)) instead of an LU (O(r^3)), stably: with Dr = L L^T and
   // L^-1 Jr L^-T = U R U^H (U unitary, R upper triangular),
@@ -58,6 +80,14 @@ struct FilmResponse::Impl {
   void add_moments(const std::vector<std::size_t>& which, int more);
   // Orthonormalises `vectors` into V and projects the operator again.
   void extend(std::vector<Eigen::VectorXd> vectors);
+  std::unique_ptr<reynolds::Team> team;  // for the products over the basis (never null once built)
+  // A^T B, C -= A M and W -= Q Q^T W over the n rows, on the team.
+  Eigen::MatrixXd inner(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B) const;
+  void subtract_product(Eigen::Ref<Eigen::MatrixXd> C, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                        const Eigen::Ref<const Eigen::MatrixXd>& M) const;
+  void project_out(Eigen::Ref<Eigen::MatrixXd> W, const Eigen::Ref<const Eigen::MatrixXd>& Q) const;
+  // The reduced matrices' rows and columns for basis columns r0 onwards.
+  void project(Eigen::Index r0);
   // The expansion point that can take more coefficients nearest s in log |s|, or -1.
   long nearest(std::complex<double> s) const;
   // The initial shifts over the band, then more coefficients (or shifts) where the

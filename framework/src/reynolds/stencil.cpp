@@ -55,6 +55,19 @@ void Stencil5::apply_scaled(std::span<const double> x, std::span<const double> d
   apply_rows(x.data(), y.data(), d.data(), 0, n2);
 }
 
+// Node k of A^T x takes the coefficients of its neighbours that point at k: the west
+// neighbour's E, the east one's W, the south one's N and the north one's S.
+void Stencil5::apply_transposed(std::span<const double> x, std::span<double> y) const {
+  for (std::size_t j = 0; j < n2; ++j)
+    for (std::size_t i = 0, k = j * n1; i < n1; ++i, ++k) {
+      double s = C[k] * x[k];
+      if (i > 0) s += E[k - 1] * x[k - 1];
+      if (i + 1 < n1) s += W[k + 1] * x[k + 1];
+      if (j > 0) s += N[k - n1] * x[k - n1];
+      if (j + 1 < n2) s += S[k + n1] * x[k + n1];
+      y[k] = s;
+    }
+}
 
 double dot(std::span<const double> a, std::span<const double> b) {
   double s = 0;

@@ -25,6 +25,8 @@ struct Stencil5 {
   void apply(std::span<const double> x, std::span<double> y) const;
   // y = D A x, D = diag(d)
   void apply_scaled(std::span<const double> x, std::span<const double> d, std::span<double> y) const;
+  // y = A^T x
+  void apply_transposed(std::span<const double> x, std::span<double> y) const;
   // Rows j0 <= j < j1 of the grid (n1 unknowns each) of y = A x, times d[k] when d
   // is not null.
   void apply_rows(const double* x, double* y, const double* d, std::size_t j0, std::size_t j1) const;
