@@ -28,12 +28,27 @@ stop_pid_file() {  # pid file, name: TERM, then KILL after 10 s
 
 if [[ $mode == stop ]]; then
   # Jobs first, so slurmd has nothing left to clean up after.
+  # scancel only asks: wait (up to 20 s) for the queue to empty.
   if [[ -f $dir/slurm.conf && -s $dir/slurmctld.pid ]]; then
     SLURM_CONF=$dir/slurm.conf scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
+    for _ in $(seq 200); do
+      [[ -z $(SLURM_CONF=$dir/slurm.conf squeue --noheader --user="$(id -un)" 2>/dev/null) ]] && break
+      sleep 0.1
+    done
   fi
   stop_pid_file "$dir/slurmd.pid" slurmd
   stop_pid_file "$dir/slurmctld.pid" slurmctld
   stop_pid_file "$dir/munge-socket/munged.pid" munged
+  # A job step that outlived its slurmd (Snakemake's job script sleeping on a case)
+  # still carries this cluster's SLURM_CONF: end it, so no test leaves a process behind.
+  for env in /proc/[0-9]*/environ; do
+    pid=${env#/proc/}; pid=${pid%/environ}
+    [[ $pid == "$$" ]] && continue
+    if tr '\0' '\n' <"$env" 2>/dev/null | grep -qxF "SLURM_CONF=$dir/slurm.conf"; then
+      echo "slurm_cluster: process $pid of a job outlived the cluster; killing it" >&2
+      kill -KILL "$pid" 2>/dev/null || true
+    fi
+  done
   exit 0
 fi
 
