@@ -37,6 +37,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)  # hdisim design (libnlopt-dev: NLoptConfig.cmake, NLopt::nlopt)
 # FindHDF5 checks its C wrapper compiler with a C test program.
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)

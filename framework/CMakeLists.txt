@@ -1,7 +1,7 @@
 # The framework: a folder per system, include/hdisim/<system>/ and src/<system>/,
 # each built as its own library hdisim_<system> (dependencies listed below, lowest
 # first), plus the `hdisim` executable. hdisim_core links them all.
-set(HDISIM_SYSTEMS core plugin geometry reynolds loads steady io signal config assembly dynamics modes study cli)
+set(HDISIM_SYSTEMS core plugin geometry reynolds loads steady io signal config assembly dynamics modes study design cli)
 set(HDISIM_DEPS_core hdisim::sdk Eigen3::Eigen)
 set(HDISIM_DEPS_plugin hdisim_corelib Boost::filesystem ${CMAKE_DL_LIBS})
 set(HDISIM_DEPS_geometry hdisim_corelib tomlplusplus::tomlplusplus)
@@ -20,7 +20,8 @@ set(HDISIM_DEPS_assembly hdisim_config hdisim_plugin hdisim_geometry hdisim_reyn
 set(HDISIM_DEPS_dynamics hdisim_assembly hdisim_steady hdisim_io hdisim_signal)
 set(HDISIM_DEPS_modes hdisim_dynamics hdisim_assembly hdisim_io)
 set(HDISIM_DEPS_study hdisim_assembly hdisim_config hdisim_dynamics hdisim_io tomlplusplus::tomlplusplus)
-set(HDISIM_DEPS_cli hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
+set(HDISIM_DEPS_design hdisim_modes hdisim_study hdisim_assembly hdisim_config hdisim_io NLopt::nlopt tomlplusplus::tomlplusplus)
+set(HDISIM_DEPS_cli hdisim_design hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
 
 add_library(hdisim_core INTERFACE)
 foreach(system ${HDISIM_SYSTEMS})

@@ -13,7 +13,7 @@ case "$mode" in run|test|build) ;; *) echo "usage: $0 [run|test|build]" >&2; exi
 
 packages=(g++ cmake make pkg-config
           libeigen3-dev libsuitesparse-dev libboost-dev libboost-filesystem-dev libtomlplusplus-dev
-          libgtest-dev libbenchmark-dev libfftw3-dev libhdf5-dev nlohmann-json3-dev
+          libgtest-dev libbenchmark-dev libfftw3-dev libhdf5-dev nlohmann-json3-dev libnlopt-dev
           python3-matplotlib python3-numpy python3-h5py
           snakemake slurm-wlm munge)
 missing=()

@@ -53,9 +53,10 @@ NAMES = {
     "force_error_1": "force error", "pitch_moment_error_1": "pitch moment error",
     "roll_moment_error_1": "roll moment error", "reynolds_iterations_1": "Newton iterations",
     "step_fraction_1": "step fraction", "t_s": "time",
+    "evaluation_1": "evaluation", "merit_1": "merit", "best_merit_1": "best merit so far",
 }
-# Scaled residuals: drawn as |value| on a log axis.
-LOG_MAGNITUDE = ("_error_1",)
+# Scaled residuals and design merits (hdisim design): drawn as |value| on a log axis.
+LOG_MAGNITUDE = ("_error_1", "merit_1")
 DYNAMICS = [["fh_min_m"], ["pitch_rad"], ["roll_rad"], ["down_track_m"], ["off_track_m"], ["contact_N"]]
 INPLANE = [["x_m"], ["y_m"], ["yaw_rad"], ["friction_x_N", "friction_y_N"], ["shear_x_N", "shear_y_N"]]
 

@@ -29,6 +29,7 @@
   X(run)                       \
   X(modes)                     \
   X(study)                     \
+  X(design)                    \
   X(compare)                   \
   X(geometry)                  \
   X(import)                    \

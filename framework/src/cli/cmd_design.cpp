@@ -1,0 +1,52 @@
+// `hdisim design DESIGN.toml`: an ABS / suspension optimisation on NLopt (docs/design.md).
+#include "hdisim/cli/command.hpp"
+#include "hdisim/cli/run_options.hpp"
+#include "hdisim/design/design.hpp"
+
+namespace hdisim::cli {
+namespace {
+
+CommandSpec spec() {
+  CommandSpec s{"design", "Optimise a design: config and ABS keys against targets on steady, pressure and modes outputs.",
+                "DESIGN (TOML) names a base config, design variables (config or ABS keys with bounds, optionally a "
+                "linked group), objectives and constraints on outputs of steady, pressure and modes, and an NLopt "
+                "algorithm (direct_l, bobyqa, cobyla, ...) with an evaluation budget (docs/design.md). Everything is "
+                "checked before any solve. Writes DIR/design.csv (one row per evaluation; a failed one is recorded "
+                "as infeasible with its cause), DIR/best_config.toml (+ best_abs.toml), DIR/convergence.csv/.png "
+                "and DIR/summary.json, and prints a progress line per evaluation and a summary."};
+  s.positionals.push_back({"DESIGN", "design file (TOML)", true});
+  s.options.push_back({"output", 'o', "DIR", "result folder (overrides [design] output_dir)"});
+  s.options.push_back({"resume", 0, "", "continue from DIR/design.csv (its rows are replayed to the algorithm)"});
+  s.options.push_back({"cores", 0, "N", "threads of each evaluation's solver ([solver] threads); evaluations run one after another"});
+  add_plugin_path_option(s);
+  return s;
+}
+
+int run(const ParsedArgs& args, std::ostream& out) {
+  design::RunOptions options;
+  options.resume = args.flag("resume");
+  if (const auto c = args.value("cores")) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(*c, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != c->size() || n < 1) throw UsageError("hdisim design: --cores expects a positive integer, got '" + *c + "'");
+    options.cores = n;
+  }
+  PluginRegistry registry = make_registry(args);
+  const design::Design d = design::load_design(args.positional(0), registry, args.value("output").value_or(""));
+  const design::Outcome r = design::run_design(d, registry, options, out);
+  if (r.best < 0 || !r.evaluations[std::size_t(r.best)].feasible())
+    throw std::runtime_error("no feasible design among the " + std::to_string(r.evaluations.size()) + " evaluations" +
+                             (r.best >= 0 ? "; the least infeasible is in best_config.toml and summary.json" : ""));
+  return kExitOk;
+}
+
+}  // namespace
+
+Command design_command() { return {spec, run}; }
+
+}  // namespace hdisim::cli

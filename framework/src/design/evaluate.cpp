@@ -1,0 +1,144 @@
+// One design evaluation: the config at x, then the solves its outputs need (steady,
+// pressure, modes), as `hdisim steady`, `pressure` and `modes` do them. Any failure
+// (no equilibrium, a solver's, a state past a model's validity, a missing mode) is
+// the evaluation's cause, never an exception.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "abs_file.hpp"
+#include "hdisim/assembly/model_range.hpp"
+#include "hdisim/assembly/slider_case.hpp"
+#include "hdisim/design/design.hpp"
+#include "hdisim/modes/modes_run.hpp"
+#include "hdisim/plugin/suggest.hpp"
+
+namespace hdisim::design {
+
+namespace {
+
+// "first pitch" -> first_pitch, "down-track (x)" -> down_track, "second off-track (y)" -> second_off_track.
+std::string mode_id(std::string name) {
+  for (const char* axis : {" (x)", " (y)"})
+    if (const auto p = name.find(axis); p != std::string::npos) name.erase(p, 4);
+  for (char& c : name)
+    if (c == ' ' || c == '-') c = '_';
+  return name;
+}
+
+void check_validity(const SliderCase& c, const BearingSolution& s, const SurfaceLoads& sl, const std::string& command) {
+  if (!c.contact && !(s.fh_min_m > 0))
+    throw std::runtime_error(command + ": the slider is in the disk (minimum spacing " + toml_number(s.fh_min_m) +
+                             " m) and the config has no contact model");
+  const std::vector<RangeNote> notes = range_notes(c, &s, sl);
+  if (const RangeNote* bad = first_invalid(notes))
+    throw std::runtime_error(command + ": the contact is past what its model is valid for: " + bad->line());
+}
+
+}  // namespace
+
+void score(const Design& d, Evaluation& e) {
+  const std::vector<std::string> names = d.outputs();
+  auto value = [&](const Output& o) {
+    return e.outputs[std::size_t(std::find(names.begin(), names.end(), o.path) - names.begin())];
+  };
+  e.objective = e.violation = 0;
+  e.violations.assign(d.constraints.size(), 0.0);
+  if (!e.ok) return;
+  for (const auto& o : d.objectives) e.objective += o.term(value(o.output));
+  for (std::size_t j = 0; j < d.constraints.size(); ++j) {
+    e.violations[j] = d.constraints[j].violation(value(d.constraints[j].output));
+    e.violation += e.violations[j];
+  }
+}
+
+Evaluation evaluate(const Design& d, PluginRegistry& registry, const std::vector<double>& x,
+                    const std::filesystem::path& scratch, int cores) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::string> names = d.outputs();
+  Evaluation e;
+  e.x = x;
+  e.outputs.assign(names.size(), std::numeric_limits<double>::quiet_NaN());
+  try {
+    std::vector<std::string> extra;
+    if (cores > 0) extra.push_back("solver.threads=" + std::to_string(cores));
+    const RunConfig config = config_at(d, registry, x, scratch, extra);
+    std::map<std::string, double> v;
+    std::optional<Attitude> steady_attitude;
+    if (d.needs("steady")) {
+      SliderCase c = make_case(config, registry);
+      const SteadyResult r = solve_steady(steady_problem(c), c.attitude, SteadyOptions::from(config.section("steady")));
+      if (!r.converged) throw std::runtime_error("steady: " + r.failure);
+      const BearingSolution& s = r.bearing;
+      const SurfaceLoads& sl = r.loads.surface;
+      check_validity(c, s, sl, "steady");
+      steady_attitude = r.attitude;
+      v["steady.fh_min_m"] = s.fh_min_m;
+      v["steady.fh_tec_m"] = r.attitude.fh_m;
+      v["steady.fh_transducer_m"] = transducer_spacing_m(c, r.attitude);
+      v["steady.pitch_rad"] = r.attitude.pitch_rad;
+      v["steady.roll_rad"] = r.attitude.roll_rad;
+      v["steady.air_load_N"] = s.loads.load_N;
+      v["steady.contact_load_N"] = sl.contact.fz_N;
+      v["steady.adhesion_load_N"] = sl.adhesion.fz_N;
+      v["steady.contact_area_m2"] = sl.contact_area_m2;
+      v["steady.max_contact_pressure_Pa"] = sl.max_contact_pressure_Pa;
+      v["steady.center_of_pressure_x_m"] = s.loads.center_of_pressure_m[0];
+    }
+    if (d.needs("pressure")) {
+      SliderCase c = make_case(config, registry);
+      const BearingSolution s = c.solver->solve(c.attitude);
+      if (!s.converged) throw std::runtime_error("pressure: the Reynolds solve did not converge (residual " + toml_number(s.residual) + ")");
+      v["pressure.load_N"] = s.loads.load_N;
+      v["pressure.fh_min_m"] = s.fh_min_m;
+      v["pressure.fh_transducer_m"] = transducer_spacing_m(c, c.attitude);
+      v["pressure.center_of_pressure_x_m"] = s.loads.center_of_pressure_m[0];
+      v["pressure.center_of_pressure_y_m"] = s.loads.center_of_pressure_m[1];
+    }
+    if (d.needs("modes")) {
+      SliderCase c = make_case(config, registry, CaseUse::dynamic);
+      if (steady_attitude && ModesOptions::from(config.section("modes")).at == "steady") c.attitude = *steady_attitude;
+      ModesRun m;
+      try {
+        m = run_modes(c, config);
+      } catch (const std::exception& ex) {
+        throw std::runtime_error(std::string("modes: ") + ex.what());
+      }
+      double zeta = std::numeric_limits<double>::infinity();
+      for (const Mode& md : m.analysis.modes) {
+        const std::string id = "modes." + mode_id(md.name) + ".";
+        v[id + "frequency_Hz"] = md.frequency_Hz;
+        v[id + "damping_ratio"] = md.damping_ratio;
+        v[id + "growth_rate_1_s"] = md.growth_rate_1_s;
+        zeta = std::min(zeta, md.damping_ratio);
+      }
+      if (!m.analysis.modes.empty()) v["modes.min_damping_ratio"] = zeta;
+    }
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const auto it = v.find(names[k]);
+      if (it == v.end() || !std::isfinite(it->second)) {
+        std::vector<std::string> modes;
+        for (const auto& [key, value] : v)
+          if (key.rfind("modes.", 0) == 0 && key.size() > 13 && key.compare(key.size() - 13, 13, ".frequency_Hz") == 0)
+            modes.push_back(key.substr(6, key.size() - 19));
+        throw std::runtime_error("no value for " + names[k] +
+                                 (names[k].rfind("modes.", 0) == 0 ? " (the modes found: " + join(modes) + ")"
+                                  : names[k].find("transducer") != std::string::npos ? " (the config names no [slider] transducer_m)"
+                                                                                      : ""));
+      }
+      e.outputs[k] = it->second;
+    }
+    e.ok = true;
+  } catch (const std::exception& ex) {
+    e.ok = false;
+    e.cause = ex.what();
+    e.outputs.assign(names.size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  score(d, e);
+  e.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+}  // namespace hdisim::design

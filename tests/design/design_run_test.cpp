@@ -1,0 +1,127 @@
+// The optimisation loop on the 41^2 micro-trailing-pad slider out of contact: it finds
+// the preload that flies the slider at a given minimum spacing (against bisection),
+// records a failed evaluation as infeasible, and resumes to the same result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "design_test_support.hpp"
+#include "hdisim/core/text_file.hpp"
+
+using namespace design_test;
+using hdisim::design::Evaluation;
+
+namespace {
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::istringstream in(hdisim::read_text_file(file).text);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// A design.csv row without its wall time and status columns (the last four: wall_s,
+// status, cause come last; wall_s differs from run to run).
+std::string without_wall_time(const std::string& row) {
+  std::string r = row;
+  for (int k = 0; k < 3; ++k) r = r.substr(0, r.rfind(','));
+  return r;
+}
+
+}  // namespace
+
+TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
+  const fs::path dir = fresh_dir("preload");
+  auto reg = registry();
+  const auto d = hdisim::design::load_design(
+      write_design(dir, "algorithm = \"cobyla\"\nmax_evaluations = 15", kPreloadDesign), reg);
+  // Bisection on the preload: the minimum spacing falls as the preload grows.
+  double lo = 0.010, hi = 0.020;
+  for (int k = 0; k < 16; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, dir / "scratch");
+    ASSERT_TRUE(e.ok) << e.cause;
+    (e.outputs[0] > 8e-9 ? lo : hi) = mid;
+  }
+  const double bisected = 0.5 * (lo + hi);
+  std::ostringstream progress;
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  ASSERT_GE(r.best, 0) << progress.str();
+  const Evaluation& best = r.evaluations[std::size_t(r.best)];
+  EXPECT_NEAR(best.x[0], bisected, 0.005 * bisected) << progress.str();
+  EXPECT_NEAR(best.outputs[0], 8e-9, 0.005 * 8e-9);
+  EXPECT_LE(int(r.evaluations.size()), 15);
+  // One row per evaluation, units in the header, and the best design as a config.
+  const auto rows = lines_of(dir / "out" / "design.csv");
+  EXPECT_EQ(rows.size(), r.evaluations.size() + 1);
+  EXPECT_EQ(rows[0], "evaluation_1,preload_N,steady.fh_min_m,objective_1,violation_1,merit_1,feasible_1,wall_s,status,cause");
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+  // The best config runs: the same spacing from it.
+  auto reg2 = registry();
+  const auto again = hdisim::load_config(dir / "out" / "best_config.toml", {}, reg2);
+  EXPECT_DOUBLE_EQ(again.plugin("suspension")->params.real("preload_N"), best.x[0]);
+}
+
+TEST(DesignRun, AFailedEvaluationIsRecordedAsInfeasible) {
+  const fs::path dir = fresh_dir("failed");
+  auto reg = registry();
+  std::string text = kPreloadDesign;
+  text.replace(text.find("upper = 0.020"), 13, "upper = 0.300");
+  const auto d = hdisim::design::load_design(write_design(dir, "algorithm = \"direct_l\"\nmax_evaluations = 5", text), reg);
+  // 0.25 N is past what this air bearing carries without contact: no equilibrium.
+  const Evaluation e = hdisim::design::evaluate(d, reg, {0.25}, dir / "scratch");
+  EXPECT_FALSE(e.ok);
+  EXPECT_NE(e.cause.find("no equilibrium"), std::string::npos) << e.cause;
+  EXPECT_FALSE(e.feasible());
+  std::ostringstream progress;
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  int failed = 0;
+  for (const auto& ev : r.evaluations) failed += !ev.ok;
+  EXPECT_GE(failed, 1) << progress.str();
+  ASSERT_GE(r.best, 0);
+  EXPECT_TRUE(r.evaluations[std::size_t(r.best)].feasible());
+  const std::string csv = hdisim::read_text_file(dir / "out" / "design.csv").text;
+  EXPECT_NE(csv.find(",0,"), std::string::npos);  // feasible_1 = 0
+  EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;
+  EXPECT_NE(progress.str().find("cause: steady: "), std::string::npos) << progress.str();
+}
+
+TEST(DesignRun, ResumeAfterAnInterruptionGivesTheSameRowsAndBest) {
+  auto reg = registry();
+  const std::string keys = "algorithm = \"direct_l\"\nmax_evaluations = 9";
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  std::ostringstream progress;
+  const fs::path whole = fresh_dir("whole");
+  const auto dw = hdisim::design::load_design(write_design(whole, keys, kPreloadDesign), reg);
+  const auto rw = hdisim::design::run_design(dw, reg, options, progress);
+
+  // The same design stopped after 4 evaluations, in the middle of writing the 5th row.
+  const fs::path cut = fresh_dir("cut");
+  const auto dc = hdisim::design::load_design(write_design(cut, keys, kPreloadDesign), reg);
+  const auto rows = lines_of(whole / "out" / "design.csv");
+  ASSERT_EQ(rows.size(), 10u);
+  {
+    std::ofstream f(cut / "out" / "design.csv");
+    for (int k = 0; k < 5; ++k) f << rows[std::size_t(k)] << "\n";
+    f << rows[5].substr(0, 12);
+  }
+  // Without --resume an existing design.csv is not overwritten.
+  EXPECT_THROW(hdisim::design::run_design(dc, reg, options, progress), std::runtime_error);
+  options.resume = true;
+  std::ostringstream resumed;
+  const auto rc = hdisim::design::run_design(dc, reg, options, resumed);
+  EXPECT_EQ(rc.replayed, 4);
+  EXPECT_NE(resumed.str().find("(from design.csv)"), std::string::npos);
+  ASSERT_EQ(rc.evaluations.size(), rw.evaluations.size());
+  EXPECT_EQ(rc.best, rw.best);
+  EXPECT_EQ(rc.evaluations[std::size_t(rc.best)].x, rw.evaluations[std::size_t(rw.best)].x);
+  const auto again = lines_of(cut / "out" / "design.csv");
+  ASSERT_EQ(again.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(without_wall_time(again[k]), without_wall_time(rows[k]));
+}
