@@ -213,7 +213,7 @@ struct Reader {
   }
 
   void read_variable(const toml::table& t) {
-    const Params p = validate_section({"variable", &t, {"key", "keys", "scale", "offset", "start"}, {}}, variable_params(), diag);
+    const Params p = validate_section({"[variable]", &t, {"key", "keys", "scale", "offset", "start"}, {}}, variable_params(), diag);
     Variable v;
     v.name = p.string("name");
     v.at = at(t.source());
@@ -280,7 +280,7 @@ struct Reader {
   }
 
   void read_objective(const toml::table& t) {
-    const Params p = validate_section({"objective", &t, {"target", "scale"}, {}}, objective_params(), diag);
+    const Params p = validate_section({"[objective]", &t, {"target", "scale"}, {}}, objective_params(), diag);
     Objective o;
     o.at = at(t.source());
     o.output = output(t, p, "[[objective]]");
@@ -306,7 +306,7 @@ struct Reader {
   }
 
   void read_constraint(const toml::table& t) {
-    const Params p = validate_section({"constraint", &t, {"lower", "upper", "scale"}, {}}, constraint_params(), diag);
+    const Params p = validate_section({"[constraint]", &t, {"lower", "upper", "scale"}, {}}, constraint_params(), diag);
     Constraint c;
     c.at = at(t.source());
     c.output = output(t, p, "[[constraint]]");

@@ -426,12 +426,14 @@ Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& 
     out << line;
     for (std::size_t i = 0; i < d.variables.size(); ++i) {
       vars.set(d.variables[i].name, b.x[i]);
-      out << "  " << d.variables[i].name << " = " << number(b.x[i]) << "\n";
+      std::snprintf(line, sizeof line, "  %s = %.6g\n", d.variables[i].name.c_str(), b.x[i]);
+      out << line;
     }
     const auto names = d.outputs();
     for (std::size_t k = 0; k < names.size(); ++k) {
       outs.set(names[k], b.outputs[k]);
-      out << "  " << names[k] << " = " << number(b.outputs[k]) << "\n";
+      std::snprintf(line, sizeof line, "  %s = %.6g\n", names[k].c_str(), b.outputs[k]);
+      out << line;
     }
     for (std::size_t j = 0; j < d.constraints.size(); ++j) viol.set(d.constraints[j].output.path, b.violations[j]);
     summary.set("best", io::Json()
