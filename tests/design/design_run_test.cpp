@@ -38,7 +38,7 @@ TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
       write_design(dir, "algorithm = \"cobyla\"\nmax_evaluations = 15", kPreloadDesign), reg);
   // Bisection on the preload: the minimum spacing falls as the preload grows.
   double lo = 0.010, hi = 0.020;
-  for (int k = 0; k < 16; ++k) {
+  for (int k = 0; k < 12; ++k) {  // to 0.01 / 4096 N, well inside the 0.5 % asked
     const double mid = 0.5 * (lo + hi);
     const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, dir / "scratch");
     ASSERT_TRUE(e.ok) << e.cause;

@@ -84,6 +84,9 @@ ParamList design_params() {
       .non_negative();
   p.real("x_tolerance", 1e-4, "1", "Stop when a step is below this fraction of every variable's range.").non_negative();
   p.real("initial_step", 0.25, "1", "The local algorithms' first step, as a fraction of each range.").positive().max(1);
+  p.boolean("retry_steady", true,
+            "A steady solve that fails from [attitude] is tried again from half and twice its fh_m (the first that "
+            "converges counts).");
   p.string("output_dir", "", "Result folder, relative to the working directory (default out/<design file name>; -o overrides).");
   return p;
 }
@@ -412,6 +415,7 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
   r.out.penalty = p.real("penalty");
   r.out.x_tolerance = p.real("x_tolerance");
   r.out.initial_step = p.real("initial_step");
+  r.out.retry_steady = p.boolean("retry_steady");
   r.out.output_dir = !output_dir.empty()          ? fs::path(output_dir)
                      : !p.string("output_dir").empty() ? fs::path(p.string("output_dir"))
                                                        : fs::path("out") / file.stem();
@@ -435,6 +439,7 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
   const RunConfig plain = load_config(d.config, d.fixed, registry, d.fixed_at);
   const std::string abs = plain.section("slider").string("abs");
   if (!abs.empty()) d.abs_file = plain.resolve(abs);
+  d.plots = plain.section("output").boolean("plots");
   for (auto& v : d.variables) {
     for (const auto& t : v.targets) {
       if (t.abs && d.abs_file.empty())

@@ -69,8 +69,19 @@ Evaluation evaluate(const Design& d, PluginRegistry& registry, const std::vector
     std::optional<Attitude> steady_attitude;
     if (d.needs("steady")) {
       SliderCase c = make_case(config, registry);
-      const SteadyResult r = solve_steady(steady_problem(c), c.attitude, SteadyOptions::from(config.section("steady")));
-      if (!r.converged) throw std::runtime_error("steady: " + r.failure);
+      const SteadyOptions so = SteadyOptions::from(config.section("steady"));
+      SteadyResult r = solve_steady(steady_problem(c), c.attitude, so);
+      // A search meets designs whose steady iteration stalls from [attitude] in contact
+      // and converges from another start: retry from half and twice its spacing.
+      for (double factor : {0.5, 2.0}) {
+        if (r.converged || !d.retry_steady) break;
+        Attitude a = c.attitude;
+        a.fh_m *= factor;
+        SteadyResult again = solve_steady(steady_problem(c), a, so);
+        if (again.converged) r = std::move(again);
+      }
+      if (!r.converged)
+        throw std::runtime_error("steady: " + r.failure + (d.retry_steady ? " (also from half and twice [attitude] fh_m)" : ""));
       const BearingSolution& s = r.bearing;
       const SurfaceLoads& sl = r.loads.surface;
       check_validity(c, s, sl, "steady");

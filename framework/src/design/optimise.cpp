@@ -392,7 +392,8 @@ Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& 
       c << "\n";
     }
   }
-  if (options.plots && !o.evaluations.empty()) {
+  const bool plots = options.plots && d.plots;
+  if (plots && !o.evaluations.empty()) {
     std::vector<std::string> ys{"merit_1", "best_merit_1"};
     for (const auto& v : d.variables) ys.push_back(v.name);
     io::plot_lines(dir / "convergence.csv", "evaluation_1", ys, dir / "convergence.png",
@@ -448,7 +449,7 @@ Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& 
                             .set("config", "best_config.toml"));
   }
   summary.write(dir / "summary.json");
-  out << "wrote " << (dir / "design.csv").string() << ", convergence.csv" << (options.plots ? "/.png" : "")
+  out << "wrote " << (dir / "design.csv").string() << ", convergence.csv" << (plots ? "/.png" : "")
       << ", summary.json" << (o.best >= 0 ? ", best_config.toml" : "") << "\n";
   return o;
 }

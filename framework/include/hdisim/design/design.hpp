@@ -84,8 +84,10 @@ struct Design {
   double penalty = 1e3;        // weight of the squared violations in the merit (not cobyla)
   double x_tolerance = 1e-4;   // of each variable's range (normalised to 1)
   double initial_step = 0.25;  // of each range, the local algorithms' first step
+  bool retry_steady = true;    // a steady solve that fails from [attitude]: again from fh_m x 0.5 and x 2
   std::filesystem::path output_dir;
   std::filesystem::path abs_file;  // the base config's ABS file (absolute; empty: none)
+  bool plots = true;               // the base config's [output] plots (with [set]): convergence.png
 
   std::vector<std::string> outputs() const;  // every output path named, in file order, once
   bool needs(const std::string& command) const;
@@ -104,7 +106,7 @@ Design load_design(const std::filesystem::path& file, PluginRegistry& registry, 
 struct RunOptions {
   bool resume = false;
   int cores = 0;       // [solver] threads of each evaluation (0: the config's)
-  bool plots = true;   // convergence.png
+  bool plots = true;   // false: no convergence.png even when the config's [output] plots is on
 };
 
 struct Evaluation {
