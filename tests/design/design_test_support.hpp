@@ -3,6 +3,8 @@
 // written next to it.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
