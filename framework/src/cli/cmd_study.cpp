@@ -34,20 +34,6 @@ CommandSpec spec() {
   return s;
 }
 
-long positive(const ParsedArgs& args, const std::string& name) {
-  const auto v = args.value(name);
-  if (!v) return 0;
-  std::size_t used = 0;
-  long n = 0;
-  try {
-    n = std::stol(*v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v->size() || n < 1) throw UsageError("hdisim study: --" + name + " expects a positive integer, got '" + *v + "'");
-  return n;
-}
-
 bool has_command(const std::string& name) {
   for (const auto& c : commands())
     if (c.spec().name == name) return true;
@@ -71,9 +57,9 @@ int run(const ParsedArgs& args, std::ostream& out) {
   study::RunOptions options;
   options.hdisim = boost::dll::program_location().string();
   options.plugin_paths = args.values("plugin-path");
-  options.cores = positive(args, "cores");
+  options.cores = positive_option(args, "study", "cores");
   options.slurm = args.flag("slurm");
-  options.jobs = positive(args, "jobs");
+  options.jobs = positive_option(args, "study", "jobs");
   options.profile = args.value("profile").value_or("");
 
   if (args.flag("dry-run")) {

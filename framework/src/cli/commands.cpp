@@ -23,6 +23,7 @@
   X(run)                       \
   X(modes)                     \
   X(study)                     \
+  X(design)                    \
   X(compare)                   \
   X(geometry)                  \
   X(import)                    \

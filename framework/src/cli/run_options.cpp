@@ -96,6 +96,21 @@ int run_into_results(const ParsedArgs& args, std::ostream& out, const std::strin
       how);
 }
 
+long positive_option(const ParsedArgs& args, const std::string& command, const std::string& name, long max) {
+  const auto v = args.value(name);
+  if (!v) return 0;
+  std::size_t used = 0;
+  long n = 0;
+  try {
+    n = std::stol(*v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != v->size() || n < 1 || n > max)
+    throw UsageError("hdisim " + command + ": --" + name + " expects a positive integer, got '" + *v + "'");
+  return n;
+}
+
 namespace {
 // A word as a POSIX shell reads it back: as is when it holds only safe characters.
 std::string shell_word(const std::string& s) {

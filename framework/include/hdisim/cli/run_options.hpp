@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -67,6 +68,11 @@ int run_into_results(const ParsedArgs& args, const std::string& command, const R
 using CaseBody = int (*)(const RunConfig&, const PluginRegistry&, ResultDir&, std::ostream&);
 int run_into_results(const ParsedArgs& args, std::ostream& out, const std::string& command, CaseBody body,
                      const ResultCommand& how = {});
+
+// Option --NAME as a positive integer (at most `max`), 0 when absent; anything else is
+// a UsageError "hdisim COMMAND: --NAME expects a positive integer, got 'VALUE'".
+long positive_option(const ParsedArgs& args, const std::string& command, const std::string& name,
+                     long max = std::numeric_limits<long>::max());
 
 // The command line that repeats this one: `hdisim COMMAND CONFIG`, every --set and
 // --plugin-path as given, `-o DIR`, and `extra`, each word shell-quoted when it needs it.
