@@ -12,7 +12,7 @@ using cli_test::run;
 TEST(Cli, VersionNamesTheSdkAbi) {
   const auto r = run({"--version"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, std::string("hdisim ") + HDISIM_VERSION + " (plugin SDK ABI 3, " + HDISIM_COMPILER_ID + ")\n");
+  EXPECT_EQ(r.out, std::string("hdisim ") + HDISIM_VERSION + " (plugin SDK ABI 4, " + HDISIM_COMPILER_ID + ")\n");
 }
 
 TEST(Cli, OverviewListsEveryCommandOfTheTable) {

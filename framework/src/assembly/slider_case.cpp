@@ -1,6 +1,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 
 #include <limits>
+#include <string_view>
 
 #include "hdisim/assembly/case_checks.hpp"
 #include "hdisim/core/disk_velocity.hpp"
@@ -21,6 +22,17 @@ Chosen<Interface> choose(const RunConfig& config, const PluginRegistry& registry
   return c;
 }
 
+// Every kind's chosen plugin, created in the order of HDISIM_PLUGIN_KINDS; a case needs
+// a slip model.
+void choose_plugins(const RunConfig& config, const PluginRegistry& registry, SliderCase& c) {
+#define HDISIM_CHOOSE(name, Interface, ...)                                                        \
+  c.name = choose<Interface>(config, registry, kind::name);                                        \
+  if (!c.name && std::string_view(kind::name) == kind::slip)                                       \
+    throw std::runtime_error("the config chooses no slip model ([slip] model)");
+  HDISIM_PLUGIN_KINDS(HDISIM_CHOOSE)
+#undef HDISIM_CHOOSE
+}
+
 }  // namespace
 
 SliderCase make_case(const RunConfig& config, const PluginRegistry& registry, CaseUse use) {
@@ -34,13 +46,7 @@ SliderCase make_case(const RunConfig& config, const PluginRegistry& registry, Ca
   c.attitude = Attitude::from(config.section("attitude"));
   c.output = OutputSpec::from(config.section("output"));
 
-  c.slip = choose<SlipModel>(config, registry, kind::slip);
-  if (!c.slip) throw std::runtime_error("the config chooses no slip model ([slip] model)");
-  c.suspension = choose<SuspensionModel>(config, registry, kind::suspension);
-  c.contact = choose<ContactModel>(config, registry, kind::contact);
-  c.adhesion = choose<AdhesionModel>(config, registry, kind::adhesion);
-  c.friction = choose<FrictionLaw>(config, registry, kind::friction);
-  c.disk_profile = choose<DiskProfile>(config, registry, kind::disk_profile);
+  choose_plugins(config, registry, c);
 
   const auto config_dir = config.path.empty() ? std::filesystem::current_path() : config.path.parent_path();
   c.geometry = make_geometry(c.slider, config_dir);
@@ -73,13 +79,8 @@ double transducer_spacing_m(const SliderCase& c, const Attitude& a) {
 void check_case(const RunConfig& config, const PluginRegistry& registry) {
   check_case_inputs(config);  // bearing numbers, grid memory, output path: as make_case
   const SliderSpec slider = SliderSpec::from(config.section("slider"));
-  if (!choose<SlipModel>(config, registry, kind::slip))
-    throw std::runtime_error("the config chooses no slip model ([slip] model)");
-  choose<SuspensionModel>(config, registry, kind::suspension);
-  choose<ContactModel>(config, registry, kind::contact);
-  choose<AdhesionModel>(config, registry, kind::adhesion);
-  choose<FrictionLaw>(config, registry, kind::friction);
-  choose<DiskProfile>(config, registry, kind::disk_profile);
+  SliderCase plugins;  // created to be checked, then dropped
+  choose_plugins(config, registry, plugins);
   const auto config_dir = config.path.empty() ? std::filesystem::current_path() : config.path.parent_path();
   const auto geometry = make_geometry(slider, config_dir);
   build_grid(*geometry, GridSpec::from(config.section("grid")));

@@ -209,15 +209,17 @@ int run_body(const RunConfig& config, const PluginRegistry& registry, ResultDir&
   }
   const DynamicsOptions& o = setup.dynamics;
   io::Json settings;
-  settings.set("t_end_s", o.t_end_s).set("dt_s", o.dt_s).set("integrator", o.integrator);
+  auto put = [&](std::initializer_list<const char*> keys) {  // [dynamics] keys, as the config spells them
+    for (const char* key : keys) settings.set(key, io::param_json(DynamicsOptions::table().value(o, key)));
+  };
+  put({"t_end_s", "dt_s", "integrator"});
   if (o.integrator == "newmark")
-    settings.set("newmark_beta", o.beta).set("newmark_gamma", o.gamma);
+    put({"newmark_beta", "newmark_gamma"});
   else
-    settings.set("spectral_radius", o.spectral_radius);
-  settings.set("film_scheme", o.film_scheme).set("step_error_tolerance_m", o.step_error_tolerance_m)
-      .set("force_tolerance", o.force_tolerance).set("start", o.start).set("start_in_plane", o.start_in_plane)
-      .set("start_fh_offset_m", o.start_fh_offset_m).set("output_every", o.output_every)
-      .set("slip_model", c.slip.name).set("contact_model", c.contact ? c.contact.name : "none")
+    put({"spectral_radius"});
+  put({"film_scheme", "step_error_tolerance_m", "force_tolerance", "start", "start_in_plane", "start_fh_offset_m",
+       "output_every"});
+  settings.set("slip_model", c.slip.name).set("contact_model", c.contact ? c.contact.name : "none")
       .set("adhesion_model", c.adhesion ? c.adhesion.name : "none")
       .set("friction_law", c.friction ? c.friction.name : "none")
       .set("disk_profile", c.disk_profile ? c.disk_profile.name : "flat")

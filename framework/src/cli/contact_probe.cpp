@@ -1,13 +1,14 @@
 #include "hdisim/cli/contact_probe.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 #include <string>
+
+#include "hdisim/text.hpp"
 
 namespace hdisim::cli {
 
@@ -17,22 +18,6 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.9g", v);
   return b;
-}
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) return cells;
-    start = comma + 1;
-  }
 }
 
 struct Row {
@@ -73,48 +58,37 @@ ContactSurface read_contact_surface(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::ifstream in(path);
   if (!in) throw std::runtime_error(file + ": cannot open the surface file");
-  std::string line;
-  std::size_t lineno = 0;
+  text::CsvRows csv(in);
   std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    header = split(t);
-    break;
-  }
+  if (csv.next()) header = csv.cells();
   const char* const names[3] = {"x_m", "y_m", "gap_m"};
   if (header.empty()) throw std::runtime_error(file + ": empty: expected a header x_m,y_m,gap_m and rows of numbers");
+  const std::size_t header_line = csv.line();
   int col[3] = {-1, -1, -1};
   for (std::size_t c = 0; c < header.size(); ++c)
     for (int k = 0; k < 3; ++k)
       if (header[c] == names[k]) {
         if (col[k] >= 0)
-          throw std::runtime_error(file + ": line " + std::to_string(lineno) + ": column " + names[k] + " appears twice");
+          throw std::runtime_error(file + ": line " + std::to_string(header_line) + ": column " + names[k] + " appears twice");
         col[k] = int(c);
       }
   for (int k = 0; k < 3; ++k)
     if (col[k] < 0)
-      throw std::runtime_error(file + ": line " + std::to_string(lineno) + ": missing column " + names[k] +
-                               " (the header must name x_m, y_m and gap_m; got '" + trim(line) + "')");
-  const std::size_t header_line = lineno;
+      throw std::runtime_error(file + ": line " + std::to_string(header_line) + ": missing column " + names[k] +
+                               " (the header must name x_m, y_m and gap_m; got '" + csv.text() + "')");
 
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const auto cells = split(t);
+  while (csv.next()) {
+    const std::size_t lineno = csv.line();
+    const auto& cells = csv.cells();
     if (cells.size() != header.size())
       throw std::runtime_error(file + ": line " + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
                                " values, the header (line " + std::to_string(header_line) + ") has " +
                                std::to_string(header.size()) + " columns");
     double v[3];
     for (int k = 0; k < 3; ++k) {
-      std::string s = cells[std::size_t(col[k])];
-      const char* b = s.data() + (!s.empty() && s[0] == '+' ? 1 : 0);
-      const auto r = std::from_chars(b, s.data() + s.size(), v[k]);
-      if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+      const std::string& s = cells[std::size_t(col[k])];
+      if (!text::parse_number(s, v[k]))
         throw std::runtime_error(file + ": line " + std::to_string(lineno) + ": " + names[k] + " '" + s +
                                  "' is not a number");
       if (!std::isfinite(v[k]))

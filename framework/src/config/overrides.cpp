@@ -5,6 +5,7 @@
 #include "hdisim/config/loader.hpp"
 #include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/text.hpp"
 #include "toml_values.hpp"
 
 namespace hdisim::config_detail {
@@ -18,11 +19,8 @@ namespace {
                     origin.file, origin.line, origin.column, "");
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
+// Blanks around a --set key and value: spaces and tabs only.
+std::string trim(const std::string& s) { return text::trim(s, " \t"); }
 
 toml::table parse_value(const std::string& text, const OverrideOrigin& origin, const std::string& value) {
   try {

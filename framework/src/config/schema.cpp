@@ -10,6 +10,7 @@
 #include "hdisim/core/slider.hpp"
 #include "hdisim/geometry/grid_builder.hpp"
 #include "hdisim/plugin.hpp"
+#include "hdisim/plugin/kinds.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 #include "hdisim/reynolds/shear_options.hpp"
 #include "hdisim/steady/steady_solver.hpp"
@@ -38,15 +39,12 @@ const std::vector<FrameworkSection>& framework_sections() {
 }
 
 const std::vector<PluginSection>& plugin_sections() {
-  static const std::vector<PluginSection> sections = {
-      {kind::slip, "fukui_kaneko", "Rarefaction (slip) model of the Reynolds equation's flow factor."},
-      {kind::suspension, "linear", "Suspension: static preload and torques, springs and dampers."},
-      {kind::contact, std::nullopt, "Slider-disk contact pressure. Off unless a model is chosen."},
-      {kind::adhesion, std::nullopt, "Intermolecular adhesion pressure. Off unless a model is chosen."},
-      {kind::friction, std::nullopt, "Friction traction in contact. Off unless a model is chosen."},
-      {kind::disk_profile, std::nullopt,
-       "Disk surface profile under the slider (a synthetic random track, a measured one). Flat disk unless a model is chosen."},
-  };
+  static const std::vector<PluginSection> sections = [] {
+    std::vector<PluginSection> v;
+    for (const PluginKind& k : plugin_kinds())
+      v.push_back({k.name, k.default_model ? std::optional<std::string>(k.default_model) : std::nullopt, k.doc});
+    return v;
+  }();
   return sections;
 }
 

@@ -2,16 +2,20 @@
 
 namespace hdisim {
 
-ParamList AirProperties::params() {
-  ParamList p;
-  p.real("pressure_Pa", 101325.0, "Pa", "Ambient pressure p_a.").positive();
-  p.real("viscosity_Pa_s", 1.806e-5, "Pa s", "Dynamic viscosity of air.").positive();
-  p.real("mean_free_path_m", 63.5e-9, "m", "Mean free path of air at ambient pressure.").positive();
-  return p;
+const ParamTable<AirProperties>& AirProperties::table() {
+  static const ParamTable<AirProperties> table = [] {
+    ParamTable<AirProperties> t;
+    t.real("pressure_Pa", &AirProperties::pressure_Pa, "Pa", "Ambient pressure p_a.").positive();
+    t.real("viscosity_Pa_s", &AirProperties::viscosity_Pa_s, "Pa s", "Dynamic viscosity of air.").positive();
+    t.real("mean_free_path_m", &AirProperties::mean_free_path_m,
+           "m", "Mean free path of air at ambient pressure.").positive();
+    return t;
+  }();
+  return table;
 }
 
-AirProperties AirProperties::from(const Params& p) {
-  return {p.real("pressure_Pa"), p.real("viscosity_Pa_s"), p.real("mean_free_path_m")};
-}
+ParamList AirProperties::params() { return table().list(); }
+
+AirProperties AirProperties::from(const Params& p) { return table().read(p); }
 
 }  // namespace hdisim

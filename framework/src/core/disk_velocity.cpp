@@ -30,4 +30,14 @@ Velocity2 disk_velocity(const DiskMotion& m, double length_m, double x_m, double
   return {speed * std::cos(angle), -speed * std::sin(angle)};
 }
 
+void disk_velocity_field(const DiskMotion& m, const Grid& grid, std::span<double> u_m_s, std::span<double> v_m_s) {
+  const double L = grid.x_m.back();
+  for (std::size_t j = 0; j < grid.ny(); ++j)
+    for (std::size_t i = 0; i < grid.nx(); ++i) {
+      const Velocity2 v = disk_velocity(m, L, grid.x_m[i], grid.y_m[j]);
+      u_m_s[grid.index(i, j)] = v.u_m_s;
+      v_m_s[grid.index(i, j)] = v.v_m_s;
+    }
+}
+
 }  // namespace hdisim

@@ -5,50 +5,47 @@
 
 namespace hdisim {
 
-ParamList SliderSpec::params() {
-  ParamList p;
-  // Bounded: a slider of 1e-200 m (or 1e200) is a typo that would reach the solver
-  // as a 0/0 (fuzzing found it in rail files).
-  p.real("length_m", 0.85e-3, "m", "Slider length L (x, leading to trailing edge).").range(1e-5, 0.1);
-  p.real("width_m", 0.70e-3, "m", "Slider width B (y).").range(1e-5, 0.1);
-  p.real("thickness_m", 0.23e-3, "m", "Slider thickness (load point height above the ABS).").range(1e-5, 0.1);
-  p.string("abs", "", "ABS geometry file: native TOML (.toml) or CML Air rail file; empty = flat slider. "
-                      "Relative paths are read from the config file's folder.");
-  p.real("density_kg_m3", 4250.0, "kg/m^3",
-         "Slider density (Al2O3-TiC), for the mass and inertia when they are not given.")
-      .positive();
-  p.real("mass_kg", 0.0, "kg", "Slider mass; 0: density x length x width x thickness.").non_negative();
-  p.real("inertia_pitch_kg_m2", 0.0, "kg m^2",
-         "Moment of inertia about the pitch axis (y) through the mass centre; 0: uniform box.")
-      .non_negative();
-  p.real("inertia_roll_kg_m2", 0.0, "kg m^2",
-         "Moment of inertia about the roll axis (x) through the mass centre; 0: uniform box.")
-      .non_negative();
-  p.real("inertia_yaw_kg_m2", 0.0, "kg m^2",
-         "Moment of inertia about the yaw axis (z) through the mass centre; 0: uniform box.")
-      .non_negative();
-  p.reals("mass_centre_m", std::vector<double>{}, "m",
-          "Mass centre [x, y, z] in the slider frame (x from the leading edge, y from the centre "
-          "line, z above the ABS); empty: the box centre [L/2, 0, T/2].");
-  p.reals("transducer_m", std::vector<double>{}, "m",
-          "Transducer (read/write element) position [x, y] in the slider frame, whose spacing "
-          "is reported as fh_transducer_m; empty: none.");
-  return p;
+const ParamTable<SliderSpec>& SliderSpec::table() {
+  static const ParamTable<SliderSpec> table = [] {
+    ParamTable<SliderSpec> t;
+    // Bounded: a slider of 1e-200 m (or 1e200) is a typo that would reach the solver
+    // as a 0/0 (fuzzing found it in rail files).
+    t.real("length_m", &SliderSpec::length_m, "m", "Slider length L (x, leading to trailing edge).").range(1e-5, 0.1);
+    t.real("width_m", &SliderSpec::width_m, "m", "Slider width B (y).").range(1e-5, 0.1);
+    t.real("thickness_m", &SliderSpec::thickness_m,
+           "m", "Slider thickness (load point height above the ABS).").range(1e-5, 0.1);
+    t.string("abs", &SliderSpec::abs,
+             "ABS geometry file: native TOML (.toml) or CML Air rail file; empty = flat slider. "
+                        "Relative paths are read from the config file's folder.");
+    t.real("density_kg_m3", &SliderSpec::density_kg_m3, "kg/m^3",
+           "Slider density (Al2O3-TiC), for the mass and inertia when they are not given.")
+        .positive();
+    t.real("mass_kg", &SliderSpec::mass_kg,
+           "kg", "Slider mass; 0: density x length x width x thickness.").non_negative();
+    t.real("inertia_pitch_kg_m2", &SliderSpec::inertia_pitch_kg_m2, "kg m^2",
+           "Moment of inertia about the pitch axis (y) through the mass centre; 0: uniform box.")
+        .non_negative();
+    t.real("inertia_roll_kg_m2", &SliderSpec::inertia_roll_kg_m2, "kg m^2",
+           "Moment of inertia about the roll axis (x) through the mass centre; 0: uniform box.")
+        .non_negative();
+    t.real("inertia_yaw_kg_m2", &SliderSpec::inertia_yaw_kg_m2, "kg m^2",
+           "Moment of inertia about the yaw axis (z) through the mass centre; 0: uniform box.")
+        .non_negative();
+    t.reals("mass_centre_m", &SliderSpec::mass_centre_m, "m",
+            "Mass centre [x, y, z] in the slider frame (x from the leading edge, y from the centre "
+            "line, z above the ABS); empty: the box centre [L/2, 0, T/2].");
+    t.reals("transducer_m", &SliderSpec::transducer_m, "m",
+            "Transducer (read/write element) position [x, y] in the slider frame, whose spacing "
+            "is reported as fh_transducer_m; empty: none.");
+    return t;
+  }();
+  return table;
 }
 
+ParamList SliderSpec::params() { return table().list(); }
+
 SliderSpec SliderSpec::from(const Params& p) {
-  SliderSpec s;
-  s.length_m = p.real("length_m");
-  s.width_m = p.real("width_m");
-  s.thickness_m = p.real("thickness_m");
-  s.abs = p.string("abs");
-  s.density_kg_m3 = p.real("density_kg_m3");
-  s.mass_kg = p.real("mass_kg");
-  s.inertia_pitch_kg_m2 = p.real("inertia_pitch_kg_m2");
-  s.inertia_roll_kg_m2 = p.real("inertia_roll_kg_m2");
-  s.inertia_yaw_kg_m2 = p.real("inertia_yaw_kg_m2");
-  s.mass_centre_m = p.reals("mass_centre_m");
-  s.transducer_m = p.reals("transducer_m");
+  const SliderSpec s = table().read(p);
   if (!s.mass_centre_m.empty() && s.mass_centre_m.size() != 3)
     throw std::invalid_argument("[slider] mass_centre_m: expected 3 values [x, y, z] in metres, got " +
                                 std::to_string(s.mass_centre_m.size()));
@@ -79,15 +76,21 @@ SliderBody SliderSpec::body() const {
   return b;
 }
 
-ParamList OutputSpec::params() {
-  ParamList p;
-  p.string("dir", "", "Output folder (relative to the working directory). Empty: out/<config file name>/<command>, "
-                     "a folder per command (out/femto_mtp/steady, out/femto_mtp/run), so that one config's results "
-                     "stay apart; -o DIR sets it.");
-  p.boolean("plots", true, "Write PNG plots next to the data files.");
-  return p;
+const ParamTable<OutputSpec>& OutputSpec::table() {
+  static const ParamTable<OutputSpec> table = [] {
+    ParamTable<OutputSpec> t;
+    t.string("dir", &OutputSpec::dir,
+             "Output folder (relative to the working directory). Empty: out/<config file name>/<command>, "
+             "a folder per command (out/femto_mtp/steady, out/femto_mtp/run), so that one config's results "
+             "stay apart; -o DIR sets it.");
+    t.boolean("plots", &OutputSpec::plots, "Write PNG plots next to the data files.");
+    return t;
+  }();
+  return table;
 }
 
-OutputSpec OutputSpec::from(const Params& p) { return {p.string("dir"), p.boolean("plots")}; }
+ParamList OutputSpec::params() { return table().list(); }
+
+OutputSpec OutputSpec::from(const Params& p) { return table().read(p); }
 
 }  // namespace hdisim

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hdisim/text.hpp"
+
 namespace hdisim {
 
 const std::vector<std::string>& history_columns() {
@@ -123,24 +125,18 @@ HistoryTable read_history(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot read");
   HistoryTable t;
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(file.string() + ": empty");
-  std::stringstream hs(line);
-  std::string name;
-  while (std::getline(hs, name, ',')) t.names.push_back(name);
+  text::CsvRows rows(in, /*skip_comments=*/false);
+  if (!rows.next()) throw std::runtime_error(file.string() + ": empty");
+  t.names = rows.cells();
   t.columns.resize(t.names.size());
-  long row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty()) continue;
-    const char* p = line.c_str();
+  while (rows.next()) {
+    const auto& cells = rows.cells();
     for (std::size_t k = 0; k < t.names.size(); ++k) {
-      char* end = nullptr;
-      const double v = std::strtod(p, &end);
-      if (end == p) throw std::runtime_error(file.string() + ":" + std::to_string(row) + ": not a number in column " + t.names[k]);
+      double v = 0;
+      if (k >= cells.size() || !text::parse_number(cells[k], v))
+        throw std::runtime_error(file.string() + ":" + std::to_string(rows.line()) + ": not a number in column " +
+                                 t.names[k]);
       t.columns[k].push_back(v);
-      p = end;
-      if (*p == ',') ++p;
     }
   }
   return t;

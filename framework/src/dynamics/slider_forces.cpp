@@ -71,14 +71,20 @@ void SliderForces::settle(double t_s, const Vec6& q, std::span<const double> gue
 
 FilmState SliderForces::film_state() const {
   FilmState f;
-  f.pressure_Pa = film_.pressure_Pa;
-  f.ph_Pa_m = film_.ph_Pa_m;
-  if (have_history_) {
-    f.previous_ph_Pa_m = previous_ph_;
-    f.dt_s = film_dt_s_;
-    f.has_previous = true;
-  }
+  save_film(f);
   return f;
+}
+
+void SliderForces::save_film(FilmState& f) const {
+  f.pressure_Pa.assign(film_.pressure_Pa.begin(), film_.pressure_Pa.end());
+  f.ph_Pa_m.assign(film_.ph_Pa_m.begin(), film_.ph_Pa_m.end());
+  f.previous_ph_Pa_m.clear();
+  f.dt_s = 0;
+  f.has_previous = have_history_;
+  if (have_history_) {
+    f.previous_ph_Pa_m.assign(previous_ph_.begin(), previous_ph_.end());
+    f.dt_s = film_dt_s_;
+  }
 }
 
 void SliderForces::restore_film(const FilmState& f) {

@@ -20,8 +20,8 @@ TimeStepper::TimeStepper(SliderForces& forces, const DynamicsOptions& o, const S
     gamma_ = 0.5 - alpha_m_ + alpha_f_;
     beta_ = 0.25 * (1 - alpha_m_ + alpha_f_) * (1 - alpha_m_ + alpha_f_);
   } else if (o_.integrator == "newmark") {
-    beta_ = o_.beta;
-    gamma_ = o_.gamma;
+    beta_ = o_.newmark_beta;
+    gamma_ = o_.newmark_gamma;
   } else {
     throw std::invalid_argument("[dynamics] integrator must be generalized_alpha or newmark, not \"" + o_.integrator +
                                 "\"");
@@ -192,9 +192,9 @@ bool TimeStepper::substep(double h, std::string& why) {
 
 bool TimeStepper::advance() {
   const StepperState start = s_;
-  film_backup_ = f_.film_state();
+  f_.save_film(film_backup_);
   ContactModel* contact = f_.slider_case().contact.get();
-  if (contact) contact_state_ = contact->state();
+  if (contact) contact->save_state(contact_state_);
   const ForceRecord start_rec = rec_;
   for (;;) {
     const int n = 1 << s_.cut_level;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hdisim/geometry/geometry_error.hpp"
+#include "hdisim/text.hpp"
 #include "records.hpp"
 
 namespace hdisim {
@@ -21,12 +22,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
+using text::trim;
 
 bool is_header(const TextLine& l) {
   const std::string t = trim(l.text);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "hdisim/io/atomic_file.hpp"
 
@@ -102,6 +103,10 @@ ordered_json read_json(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return parse_json(text.str(), file.string());
+}
+
+Json param_json(const ParamValue& v) {
+  return std::visit([](const auto& x) { return Json(x); }, v);
 }
 
 }  // namespace hdisim::io

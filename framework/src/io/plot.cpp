@@ -1,12 +1,12 @@
 #include "hdisim/io/plot.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include <boost/dll/runtime_symbol_info.hpp>
+
+#include "hdisim/io/process.hpp"
 
 namespace hdisim::io {
 
@@ -26,17 +26,12 @@ std::string number(double v) {
 bool run_plot(std::vector<std::string> args) {
   const auto script = tools_dir() / "plot.py";
   args.insert(args.begin(), {kPython, script.string()});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execv(kPython, argv.data());
-    _exit(127);
+  int status = -1;
+  try {
+    status = Child(args).wait();
+  } catch (const std::runtime_error&) {  // python3 cannot be started
   }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (status != 0) {
     std::cerr << "warning: plot not written (" << script.string() << " failed; is python3-matplotlib installed?)\n";
     return false;
   }

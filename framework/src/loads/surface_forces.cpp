@@ -19,15 +19,9 @@ PlaneLoad SurfaceLoads::total() const {
 SurfaceForces::SurfaceForces(const Grid& grid, const DiskMotion& disk, SurfacePlugins plugins)
     : g_(grid), p_(plugins) {
   const std::size_t n = grid.size();
-  const double L = grid.x_m.back();
   disk_u_.resize(n);
   disk_v_.resize(n);
-  for (std::size_t j = 0; j < grid.ny(); ++j)
-    for (std::size_t i = 0; i < grid.nx(); ++i) {
-      const Velocity2 v = disk_velocity(disk, L, grid.x_m[i], grid.y_m[j]);
-      disk_u_[grid.index(i, j)] = v.u_m_s;
-      disk_v_[grid.index(i, j)] = v.v_m_s;
-    }
+  disk_velocity_field(disk, grid, disk_u_, disk_v_);
   for (auto* f : {&fields_.contact_Pa, &fields_.adhesion_Pa, &fields_.friction_x_Pa, &fields_.friction_y_Pa})
     f->assign(n, 0.0);
   for (auto* f : {&dcontact_, &dadhesion_, &slide_x_, &slide_y_, &h_work_}) f->assign(n, 0.0);

@@ -2,24 +2,17 @@
 
 #include <algorithm>
 
-#include "hdisim/adhesion_model.hpp"
-#include "hdisim/contact_model.hpp"
-#include "hdisim/disk_profile.hpp"
-#include "hdisim/friction_law.hpp"
 #include "hdisim/plugin.hpp"
-#include "hdisim/slip_model.hpp"
-#include "hdisim/suspension_model.hpp"
+#include "hdisim/plugin_kinds.hpp"
 
 namespace hdisim {
 
 const std::vector<PluginKind>& plugin_kinds() {
   static const std::vector<PluginKind> table = {
-      {kind::slip, &typeid(SlipModel), "hdisim::SlipModel", "slip model"},
-      {kind::suspension, &typeid(SuspensionModel), "hdisim::SuspensionModel", "suspension model"},
-      {kind::contact, &typeid(ContactModel), "hdisim::ContactModel", "contact model"},
-      {kind::adhesion, &typeid(AdhesionModel), "hdisim::AdhesionModel", "adhesion model"},
-      {kind::friction, &typeid(FrictionLaw), "hdisim::FrictionLaw", "friction law"},
-      {kind::disk_profile, &typeid(DiskProfile), "hdisim::DiskProfile", "disk profile"},
+#define HDISIM_KIND_ROW(name, Interface, noun, default_model, doc) \
+  {kind::name, &typeid(Interface), "hdisim::" #Interface, noun, default_model, doc},
+      HDISIM_PLUGIN_KINDS(HDISIM_KIND_ROW)
+#undef HDISIM_KIND_ROW
   };
   return table;
 }

@@ -19,72 +19,66 @@ namespace hdisim {
 
 using namespace reynolds;
 
-ParamList ReynoldsOptions::params() {
-  ParamList p;
-  p.real("tolerance", 1e-8, "1",
-         "Newton stops when max_k |R_k| / sum_j |J_kj| (a Jacobi estimate of the largest nodal "
-         "pressure correction, in units of the ambient pressure) falls below this.")
-      .positive()
-      .max(1e-2);
-  p.integer("max_iterations", 100, "Newton iterations per grid level before the solve is declared failed.")
-      .min(1);
-  p.boolean("verbose", false, "Print one line per Newton iteration (residual, step, linear iterations) to stderr.");
-  p.string("linear_solver", "auto",
-           "Linear solver of the Newton steps: multigrid (FGMRES with an aggregation multigrid "
-           "K-cycle, cost linear in the grid size), direct (UMFPACK LU), or auto (multigrid, "
-           "falling back to LU for a Jacobian on which it stalls).")
-      .choices({"auto", "multigrid", "direct"});
-  p.boolean("grid_sequencing", true,
-            "Solves without an initial pressure start on every second node of the grid, "
-            "repeatedly, and interpolate each solution to the next finer grid.");
-  p.integer("coarsest_nodes", 33, "Grid sequencing stops before a level with fewer nodes than this in x or y.")
-      .min(5);
-  p.real("spacing_floor_m", 0.0, "m",
-         "Spacings below this are raised to it (for runs that may touch down). 0: a spacing "
-         "<= 0 stops the solve with an error.")
-      .non_negative();
-  p.real("step_tolerance_m", 0.5e-9, "m",
-         "Departure of the recess depth from linear between neighbouring samples that marks a "
-         "step: faces crossed by one are sub-sampled so the flux through them conserves mass.")
-      .positive();
-  p.string("face_depth", "sampled",
-           "How the recess depth enters the film between two nodes. sampled: the rectangle between "
-           "them is sampled and a step is placed where it is (faces it crosses become strips of "
-           "segments in series, exact for piecewise-constant depth). cml_face_line: CML Air's rule, "
-           "for comparisons with CML only: the depth at 10 (x faces) or 20 (y faces) points along "
-           "the control-volume face, the face two films side by side at the largest and smallest "
-           "of them covering the fractions that give their mean; a step parallel to the faces is "
-           "solved as if it lay at the node of its control volume (an error of up to half a cell; "
-           "docs/reynolds.md, docs/validation.md).")
-      .choices({"sampled", "cml_face_line"});
-  p.integer("threads", 0,
-            "Threads for the residual and Jacobian assembly and the Krylov solver (0: all cores). "
-            "Results are bitwise the same for any count; on a machine whose cores are busy, 1 "
-            "may be faster.")
-      .min(0)
-      .max(256);
-  p.boolean("reuse_preconditioner", true,
-            "Keep the multigrid preconditioner from one Newton step, solve and time step to the "
-            "next while it converges about as fast as when it was built (rebuilt when it slows "
-            "down or fails); false builds a new one at every Newton step.");
-  return p;
+const ParamTable<ReynoldsOptions>& ReynoldsOptions::table() {
+  static const ParamTable<ReynoldsOptions> table = [] {
+    ParamTable<ReynoldsOptions> t;
+    t.real("tolerance", &ReynoldsOptions::tolerance, "1",
+           "Newton stops when max_k |R_k| / sum_j |J_kj| (a Jacobi estimate of the largest nodal "
+           "pressure correction, in units of the ambient pressure) falls below this.")
+        .positive()
+        .max(1e-2);
+    t.integer("max_iterations", &ReynoldsOptions::max_iterations,
+              "Newton iterations per grid level before the solve is declared failed.")
+        .min(1);
+    t.boolean("verbose", &ReynoldsOptions::verbose,
+              "Print one line per Newton iteration (residual, step, linear iterations) to stderr.");
+    t.string("linear_solver", &ReynoldsOptions::linear_solver,
+             "Linear solver of the Newton steps: multigrid (FGMRES with an aggregation multigrid "
+             "K-cycle, cost linear in the grid size), direct (UMFPACK LU), or auto (multigrid, "
+             "falling back to LU for a Jacobian on which it stalls).")
+        .choices({"auto", "multigrid", "direct"});
+    t.boolean("grid_sequencing", &ReynoldsOptions::grid_sequencing,
+              "Solves without an initial pressure start on every second node of the grid, "
+              "repeatedly, and interpolate each solution to the next finer grid.");
+    t.integer("coarsest_nodes", &ReynoldsOptions::coarsest_nodes,
+              "Grid sequencing stops before a level with fewer nodes than this in x or y.")
+        .min(5);
+    t.real("spacing_floor_m", &ReynoldsOptions::spacing_floor_m, "m",
+           "Spacings below this are raised to it (for runs that may touch down). 0: a spacing "
+           "<= 0 stops the solve with an error.")
+        .non_negative();
+    t.real("step_tolerance_m", &ReynoldsOptions::step_tolerance_m, "m",
+           "Departure of the recess depth from linear between neighbouring samples that marks a "
+           "step: faces crossed by one are sub-sampled so the flux through them conserves mass.")
+        .positive();
+    t.string("face_depth", &ReynoldsOptions::face_depth,
+             "How the recess depth enters the film between two nodes. sampled: the rectangle between "
+             "them is sampled and a step is placed where it is (faces it crosses become strips of "
+             "segments in series, exact for piecewise-constant depth). cml_face_line: CML Air's rule, "
+             "for comparisons with CML only: the depth at 10 (x faces) or 20 (y faces) points along "
+             "the control-volume face, the face two films side by side at the largest and smallest "
+             "of them covering the fractions that give their mean; a step parallel to the faces is "
+             "solved as if it lay at the node of its control volume (an error of up to half a cell; "
+             "docs/reynolds.md, docs/validation.md).")
+        .choices({"sampled", "cml_face_line"});
+    t.integer("threads", &ReynoldsOptions::threads,
+              "Threads for the residual and Jacobian assembly and the Krylov solver (0: all cores). "
+              "Results are bitwise the same for any count; on a machine whose cores are busy, 1 "
+              "may be faster.")
+        .min(0)
+        .max(256);
+    t.boolean("reuse_preconditioner", &ReynoldsOptions::reuse_preconditioner,
+              "Keep the multigrid preconditioner from one Newton step, solve and time step to the "
+              "next while it converges about as fast as when it was built (rebuilt when it slows "
+              "down or fails); false builds a new one at every Newton step.");
+    return t;
+  }();
+  return table;
 }
 
-ReynoldsOptions ReynoldsOptions::from(const Params& p) {
-  ReynoldsOptions o;
-  o.tolerance = p.real("tolerance");
-  o.max_iterations = static_cast<int>(p.integer("max_iterations"));
-  o.verbose = p.boolean("verbose");
-  o.linear_solver = p.string("linear_solver");
-  o.grid_sequencing = p.boolean("grid_sequencing");
-  o.coarsest_nodes = static_cast<int>(p.integer("coarsest_nodes"));
-  o.spacing_floor_m = p.real("spacing_floor_m");
-  o.step_tolerance_m = p.real("step_tolerance_m");
-  o.face_depth = p.string("face_depth");
-  o.threads = static_cast<int>(p.integer("threads"));
-  o.reuse_preconditioner = p.boolean("reuse_preconditioner");
-  return o;
-}
+ParamList ReynoldsOptions::params() { return table().list(); }
+
+ReynoldsOptions ReynoldsOptions::from(const Params& p) { return table().read(p); }
 
 namespace {
 

@@ -10,15 +10,9 @@ namespace hdisim::reynolds {
 
 OutputWork::OutputWork(const Grid& grid, const DiskMotion& disk) {
   const std::size_t n = grid.size();
-  const double L = grid.x_m.back();
   u_m_s.resize(n);
   v_m_s.resize(n);
-  for (std::size_t j = 0; j < grid.ny(); ++j)
-    for (std::size_t i = 0; i < grid.nx(); ++i) {
-      const Velocity2 v = disk_velocity(disk, L, grid.x_m[i], grid.y_m[j]);
-      u_m_s[grid.index(i, j)] = v.u_m_s;
-      v_m_s[grid.index(i, j)] = v.v_m_s;
-    }
+  disk_velocity_field(disk, grid, u_m_s, v_m_s);
   for (auto* v : {&D, &couette, &poiseuille}) v->assign(n, 0.0);
 }
 

@@ -4,30 +4,27 @@
 
 namespace hdisim {
 
-ParamList SteadyOptions::params() {
-  ParamList p;
-  p.real("tolerance", 1e-5, "1",
-         "Converged when |F - F_preload|/F_preload and the moment imbalances/(F_preload L) are all below this.")
-      .positive();
-  p.integer("max_iterations", 40, "Attitude (outer Newton) iterations.").min(1);
-  p.boolean("verbose", false, "Print one line per attitude iteration on stderr.");
-  p.boolean("in_plane_moments", true,
-            "Include the pitch and roll moments about the load point of the in-plane forces on the ABS "
-            "(air shear, friction), whose lever arm is the slider thickness, as CML Air does.");
-  p.integer("stuck_iterations", 30,
-            "Declare that there is no equilibrium when the attitude has not moved for this many iterations.")
-      .min(2);
-  return p;
+const ParamTable<SteadyOptions>& SteadyOptions::table() {
+  static const ParamTable<SteadyOptions> table = [] {
+    ParamTable<SteadyOptions> t;
+    t.real("tolerance", &SteadyOptions::tolerance, "1",
+           "Converged when |F - F_preload|/F_preload and the moment imbalances/(F_preload L) are all below this.")
+        .positive();
+    t.integer("max_iterations", &SteadyOptions::max_iterations, "Attitude (outer Newton) iterations.").min(1);
+    t.boolean("verbose", &SteadyOptions::verbose, "Print one line per attitude iteration on stderr.");
+    t.boolean("in_plane_moments", &SteadyOptions::in_plane_moments,
+              "Include the pitch and roll moments about the load point of the in-plane forces on the ABS "
+              "(air shear, friction), whose lever arm is the slider thickness, as CML Air does.");
+    t.integer("stuck_iterations", &SteadyOptions::stuck_iterations,
+              "Declare that there is no equilibrium when the attitude has not moved for this many iterations.")
+        .min(2);
+    return t;
+  }();
+  return table;
 }
 
-SteadyOptions SteadyOptions::from(const Params& p) {
-  SteadyOptions o;
-  o.tolerance = p.real("tolerance");
-  o.max_iterations = int(p.integer("max_iterations"));
-  o.verbose = p.boolean("verbose");
-  o.in_plane_moments = p.boolean("in_plane_moments");
-  o.stuck_iterations = int(p.integer("stuck_iterations"));
-  return o;
-}
+ParamList SteadyOptions::params() { return table().list(); }
+
+SteadyOptions SteadyOptions::from(const Params& p) { return table().read(p); }
 
 }  // namespace hdisim

@@ -18,12 +18,12 @@
 #include "hdisim/io/json.hpp"
 #include "hdisim/io/plot.hpp"
 #include "hdisim/plugin/suggest.hpp"
-#include "process.hpp"
+#include "hdisim/io/process.hpp"
 
 namespace hdisim::study {
 
 namespace fs = std::filesystem;
-using detail::Child;
+using io::Child;
 
 namespace {
 
@@ -250,7 +250,7 @@ Outcome run_study(const Study& study, const RunOptions& options, std::ostream& o
   std::error_code ec;
   if (fs::exists(dir / ".snakemake/locks") && !fs::is_empty(dir / ".snakemake/locks", ec)) locked(dir);
   write_manifest(study, options);
-  if (detail::find_on_path("snakemake").empty())
+  if (io::find_on_path("snakemake").empty())
     throw std::runtime_error("hdisim study runs its cases with Snakemake, which is not on PATH "
                              "(Debian: apt-get install snakemake)");
   // A job killed with its engine leaves "running" behind; Snakemake redoes it.

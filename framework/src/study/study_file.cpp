@@ -15,6 +15,7 @@
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/study/result_schema.hpp"
 #include "hdisim/study/study.hpp"
+#include "hdisim/text.hpp"
 #include "toml_text.hpp"
 
 namespace hdisim::study {
@@ -48,11 +49,8 @@ std::string where_text(const OverrideOrigin& o) {
   return o.file + ":" + std::to_string(o.line) + ":" + std::to_string(o.column);
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
+// Blanks around a study setting's key and value: spaces and tabs only.
+std::string trim(const std::string& s) { return text::trim(s, " \t"); }
 
 bool is_config_key(const std::string& s) { return parse_config_key(s).has_value(); }
 

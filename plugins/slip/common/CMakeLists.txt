@@ -7,6 +7,7 @@ add_library(hdisim_slip_common STATIC
   src/fk_exact.cpp
   src/fk_table.cpp)
 target_include_directories(hdisim_slip_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hdisim_slip_common PUBLIC hdisim::sdk)
 target_compile_features(hdisim_slip_common PUBLIC cxx_std_20)
 # Linked into hidden-visibility plugins: keep its symbols out of their export tables.
 set_target_properties(hdisim_slip_common PROPERTIES

@@ -1,24 +1,16 @@
 // First-order slip (Burgdorfer, ASME J. Basic Eng. 81:94, 1959): Qbar = 1 + 6 Kn.
+#include "hdisim/law_slip.hpp"
 #include "hdisim/plugin.hpp"
-#include "hdisim/slip_model.hpp"
 #include "slip_common/laws.hpp"
 
 namespace {
 
-class FirstOrderSlip final : public hdisim::SlipModel {
+// Maxwell's first-order slip condition is derived for the slip-flow regime.
+class FirstOrderSlip final : public hdisim::LawSlip<hdisim::slip::LinearLaw> {
  public:
-  explicit FirstOrderSlip(const hdisim::Params&) {}
-  static hdisim::ParamList params() { return {}; }
-
-  void flow_factor(std::span<const double> D, std::span<const double>, std::span<double> qbar,
-                   std::span<double> dqdD) const override {
-    hdisim::slip::apply_law(hdisim::slip::kFirstOrder, D, qbar, dqdD);
-  }
-
-  // Maxwell's first-order slip condition is derived for the slip-flow regime.
-  hdisim::KnudsenRange knudsen_range() const override {
-    return {0.0, 0.1, "first-order slip is derived for the slip-flow regime, Kn <= 0.1"};
-  }
+  explicit FirstOrderSlip(const hdisim::Params&)
+      : LawSlip(hdisim::slip::kFirstOrder,
+                hdisim::KnudsenRange{0.0, 0.1, "first-order slip is derived for the slip-flow regime, Kn <= 0.1"}) {}
 };
 
 }  // namespace

@@ -1,52 +1,73 @@
 // Linear suspension: CML Air's static load description (preload at an offset load
 // point, pitch and roll torques or static angles with stiffnesses) plus six linear
 // springs and dampers at the load point for the dynamic solver (docs/physics/dynamics.md).
+#include "hdisim/param_table.hpp"
 #include "hdisim/plugin.hpp"
 #include "hdisim/suspension_model.hpp"
 
 namespace {
 
+// The [suspension.linear] keys, each a member with its default.
+struct Settings {
+  double preload_N = 0.0147;
+  double load_x_offset_m = 0, load_y_offset_m = 0;
+  double pitch_torque_N_m = 0, roll_torque_N_m = 0;
+  bool use_static_angles = false;
+  double pitch_static_rad = 0, roll_static_rad = 0;
+  double pitch_stiffness_N_m_rad = 1.745e-5, roll_stiffness_N_m_rad = 1.745e-5;
+  double stiffness_z_N_m = 18.0, stiffness_x_N_m = 1316.0, stiffness_y_N_m = 1316.0, yaw_stiffness_N_m_rad = 0;
+  double damping_z_N_s_m = 0, damping_x_N_s_m = 0, damping_y_N_s_m = 0;
+  double pitch_damping_N_m_s_rad = 0, roll_damping_N_m_s_rad = 0, yaw_damping_N_m_s_rad = 0;
+};
+
+const hdisim::ParamTable<Settings>& settings_table() {
+  static const hdisim::ParamTable<Settings> table = [] {
+    hdisim::ParamTable<Settings> t;
+    using S = Settings;
+    t.real("preload_N", &S::preload_N, "N", "Gram load pressing the slider toward the disk (CML: f0 x 9.81 N/kg).").non_negative();
+    t.real("load_x_offset_m", &S::load_x_offset_m, "m", "Load point offset from the slider centre, +x toward the trailing edge (CML xf0).");
+    t.real("load_y_offset_m", &S::load_y_offset_m, "m", "Load point offset from the slider centre, +y toward the OD (CML yf0).");
+    t.real("pitch_torque_N_m", &S::pitch_torque_N_m, "N m", "Static pitch torque; positive raises the leading edge (CML xfs).");
+    t.real("roll_torque_N_m", &S::roll_torque_N_m, "N m", "Static roll torque; positive brings the OD side toward the disk (CML yfs).");
+    t.boolean("use_static_angles", &S::use_static_angles,
+              "Torques from static angles and stiffnesses, k (angle_static - angle), added to the torques (CML usestiff).");
+    t.real("pitch_static_rad", &S::pitch_static_rad, "rad", "Pitch static angle (CML psa).");
+    t.real("roll_static_rad", &S::roll_static_rad, "rad", "Roll static angle (CML rsa).");
+    t.real("pitch_stiffness_N_m_rad", &S::pitch_stiffness_N_m_rad, "N m/rad", "Pitch stiffness (CML skp).").non_negative();
+    t.real("roll_stiffness_N_m_rad", &S::roll_stiffness_N_m_rad, "N m/rad", "Roll stiffness (CML skr).").non_negative();
+    t.real("stiffness_z_N_m", &S::stiffness_z_N_m, "N/m", "Vertical stiffness at the load point.").non_negative();
+    t.real("stiffness_x_N_m", &S::stiffness_x_N_m, "N/m", "Down-track (x) stiffness; the seed's 1.316e3 N/m.").non_negative();
+    t.real("stiffness_y_N_m", &S::stiffness_y_N_m, "N/m", "Off-track (y) stiffness.").non_negative();
+    t.real("yaw_stiffness_N_m_rad", &S::yaw_stiffness_N_m_rad, "N m/rad", "Yaw stiffness.").non_negative();
+    t.real("damping_z_N_s_m", &S::damping_z_N_s_m, "N s/m", "Vertical damping.").non_negative();
+    t.real("damping_x_N_s_m", &S::damping_x_N_s_m, "N s/m", "Down-track damping.").non_negative();
+    t.real("damping_y_N_s_m", &S::damping_y_N_s_m, "N s/m", "Off-track damping.").non_negative();
+    t.real("pitch_damping_N_m_s_rad", &S::pitch_damping_N_m_s_rad, "N m s/rad", "Pitch damping.").non_negative();
+    t.real("roll_damping_N_m_s_rad", &S::roll_damping_N_m_s_rad, "N m s/rad", "Roll damping.").non_negative();
+    t.real("yaw_damping_N_m_s_rad", &S::yaw_damping_N_m_s_rad, "N m s/rad", "Yaw damping.").non_negative();
+    return t;
+  }();
+  return table;
+}
+
 class LinearSuspension final : public hdisim::SuspensionModel {
  public:
-  explicit LinearSuspension(const hdisim::Params& p)
-      : preload_(p.real("preload_N")),
-        dx_(p.real("load_x_offset_m")),
-        dy_(p.real("load_y_offset_m")),
-        pitch_torque_(p.real("pitch_torque_N_m")),
-        roll_torque_(p.real("roll_torque_N_m")),
-        static_angles_(p.boolean("use_static_angles")),
-        pitch_static_(p.real("pitch_static_rad")),
-        roll_static_(p.real("roll_static_rad")),
-        k_{p.real("stiffness_z_N_m"), p.real("pitch_stiffness_N_m_rad"), p.real("roll_stiffness_N_m_rad"),
-           p.real("stiffness_x_N_m"), p.real("stiffness_y_N_m"), p.real("yaw_stiffness_N_m_rad")},
-        c_{p.real("damping_z_N_s_m"), p.real("pitch_damping_N_m_s_rad"), p.real("roll_damping_N_m_s_rad"),
-           p.real("damping_x_N_s_m"), p.real("damping_y_N_s_m"), p.real("yaw_damping_N_m_s_rad")} {}
+  explicit LinearSuspension(const hdisim::Params& p) : LinearSuspension(settings_table().read(p)) {}
+  explicit LinearSuspension(const Settings& s)
+      : preload_(s.preload_N),
+        dx_(s.load_x_offset_m),
+        dy_(s.load_y_offset_m),
+        pitch_torque_(s.pitch_torque_N_m),
+        roll_torque_(s.roll_torque_N_m),
+        static_angles_(s.use_static_angles),
+        pitch_static_(s.pitch_static_rad),
+        roll_static_(s.roll_static_rad),
+        k_{s.stiffness_z_N_m, s.pitch_stiffness_N_m_rad, s.roll_stiffness_N_m_rad,
+           s.stiffness_x_N_m, s.stiffness_y_N_m, s.yaw_stiffness_N_m_rad},
+        c_{s.damping_z_N_s_m, s.pitch_damping_N_m_s_rad, s.roll_damping_N_m_s_rad,
+           s.damping_x_N_s_m, s.damping_y_N_s_m, s.yaw_damping_N_m_s_rad} {}
 
-  static hdisim::ParamList params() {
-    hdisim::ParamList p;
-    p.real("preload_N", 0.0147, "N", "Gram load pressing the slider toward the disk (CML: f0 x 9.81 N/kg).").non_negative();
-    p.real("load_x_offset_m", 0.0, "m", "Load point offset from the slider centre, +x toward the trailing edge (CML xf0).");
-    p.real("load_y_offset_m", 0.0, "m", "Load point offset from the slider centre, +y toward the OD (CML yf0).");
-    p.real("pitch_torque_N_m", 0.0, "N m", "Static pitch torque; positive raises the leading edge (CML xfs).");
-    p.real("roll_torque_N_m", 0.0, "N m", "Static roll torque; positive brings the OD side toward the disk (CML yfs).");
-    p.boolean("use_static_angles", false,
-              "Torques from static angles and stiffnesses, k (angle_static - angle), added to the torques (CML usestiff).");
-    p.real("pitch_static_rad", 0.0, "rad", "Pitch static angle (CML psa).");
-    p.real("roll_static_rad", 0.0, "rad", "Roll static angle (CML rsa).");
-    p.real("pitch_stiffness_N_m_rad", 1.745e-5, "N m/rad", "Pitch stiffness (CML skp).").non_negative();
-    p.real("roll_stiffness_N_m_rad", 1.745e-5, "N m/rad", "Roll stiffness (CML skr).").non_negative();
-    p.real("stiffness_z_N_m", 18.0, "N/m", "Vertical stiffness at the load point.").non_negative();
-    p.real("stiffness_x_N_m", 1316.0, "N/m", "Down-track (x) stiffness; the seed's 1.316e3 N/m.").non_negative();
-    p.real("stiffness_y_N_m", 1316.0, "N/m", "Off-track (y) stiffness.").non_negative();
-    p.real("yaw_stiffness_N_m_rad", 0.0, "N m/rad", "Yaw stiffness.").non_negative();
-    p.real("damping_z_N_s_m", 0.0, "N s/m", "Vertical damping.").non_negative();
-    p.real("damping_x_N_s_m", 0.0, "N s/m", "Down-track damping.").non_negative();
-    p.real("damping_y_N_s_m", 0.0, "N s/m", "Off-track damping.").non_negative();
-    p.real("pitch_damping_N_m_s_rad", 0.0, "N m s/rad", "Pitch damping.").non_negative();
-    p.real("roll_damping_N_m_s_rad", 0.0, "N m s/rad", "Roll damping.").non_negative();
-    p.real("yaw_damping_N_m_s_rad", 0.0, "N m s/rad", "Yaw damping.").non_negative();
-    return p;
-  }
+  static hdisim::ParamList params() { return settings_table().list(); }
 
   hdisim::StaticLoad static_load(double pitch_rad, double roll_rad) const override {
     hdisim::StaticLoad s;

@@ -56,6 +56,10 @@ class ContactModel {
   // models keep the defaults.
   virtual std::vector<double> state() const { return {}; }
   virtual void restore(std::span<const double> /*state*/) {}
+  // state() into `into` (replacing its contents): the time stepper backs the warm
+  // start up at every step, so a model with a state overrides this to reuse the
+  // buffer's capacity (no allocation) and implements state() with it.
+  virtual void save_state(std::vector<double>& into) const { into = state(); }
 };
 
 }  // namespace hdisim

@@ -8,12 +8,13 @@
 #include <boost/dll/alias.hpp>
 
 #include "hdisim/params.hpp"
+#include "hdisim/plugin_kinds.hpp"
 
 namespace hdisim {
 
 // Bump when any interface in sdk/include/hdisim changes layout or virtual table
 // (history: docs/architecture.md, "SDK ABI versions").
-inline constexpr int kSdkAbiVersion = 3;
+inline constexpr int kSdkAbiVersion = 4;
 
 #if defined(__clang__)
 #define HDISIM_COMPILER_ID "clang-" BOOST_STRINGIZE(__clang_major__)
@@ -23,14 +24,12 @@ inline constexpr int kSdkAbiVersion = 3;
 #define HDISIM_COMPILER_ID "unknown"
 #endif
 
-// Plugin kinds, spelled as in configs (`[slip] model = ...`).
+// Plugin kinds, spelled as in configs (`[slip] model = ...`): kind::slip, kind::contact
+// ..., one per line of HDISIM_PLUGIN_KINDS (plugin_kinds.hpp).
 namespace kind {
-inline constexpr const char* slip = "slip";
-inline constexpr const char* contact = "contact";
-inline constexpr const char* adhesion = "adhesion";
-inline constexpr const char* friction = "friction";
-inline constexpr const char* suspension = "suspension";
-inline constexpr const char* disk_profile = "disk_profile";
+#define HDISIM_KIND_NAME(name, ...) inline constexpr const char* name = #name;
+HDISIM_PLUGIN_KINDS(HDISIM_KIND_NAME)
+#undef HDISIM_KIND_NAME
 }  // namespace kind
 
 struct PluginInfo {

@@ -8,21 +8,16 @@
 #include <memory>
 #include <string>
 
-#include "hdisim/adhesion_model.hpp"
 #include "hdisim/config/run_config.hpp"
-#include "hdisim/contact_model.hpp"
 #include "hdisim/core/air.hpp"
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/slider.hpp"
-#include "hdisim/disk_profile.hpp"
-#include "hdisim/friction_law.hpp"
 #include "hdisim/geometry/recess_map.hpp"
 #include "hdisim/loads/surface_forces.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "hdisim/plugin_kinds.hpp"
 #include "hdisim/reynolds/bearing.hpp"
-#include "hdisim/slip_model.hpp"
 #include "hdisim/steady/steady_solver.hpp"
-#include "hdisim/suspension_model.hpp"
 
 namespace hdisim {
 
@@ -43,12 +38,11 @@ struct SliderCase {
   DiskMotion disk;
   Attitude attitude;  // [attitude]: the fixed attitude (pressure) or the initial one (steady)
   OutputSpec output;
-  Chosen<SlipModel> slip;
-  Chosen<SuspensionModel> suspension;
-  Chosen<ContactModel> contact;
-  Chosen<AdhesionModel> adhesion;
-  Chosen<FrictionLaw> friction;
-  Chosen<DiskProfile> disk_profile;  // off: a flat disk
+  // One per plugin kind (HDISIM_PLUGIN_KINDS): slip, suspension, contact, adhesion,
+  // friction, disk_profile (off: a flat disk).
+#define HDISIM_CHOSEN_MEMBER(name, Interface, ...) Chosen<Interface> name;
+  HDISIM_PLUGIN_KINDS(HDISIM_CHOSEN_MEMBER)
+#undef HDISIM_CHOSEN_MEMBER
   std::shared_ptr<const RecessMap> geometry;
   std::unique_ptr<BearingSolver> solver;
   std::unique_ptr<SurfaceForces> surface;  // contact, adhesion and friction on the solver's grid

@@ -32,6 +32,7 @@ struct FrameworkSection {
   ParamList (*params)();
 };
 
+// One per plugin kind, in the order of HDISIM_PLUGIN_KINDS (hdisim/plugin_kinds.hpp).
 struct PluginSection {
   std::string kind;                          // hdisim::kind::*, also the section name
   std::optional<std::string> default_model;  // empty: the physics is off unless chosen

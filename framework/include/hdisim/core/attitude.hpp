@@ -1,6 +1,7 @@
 // Slider attitude in CML's conventions (docs/physics/conventions.md).
 #pragma once
 
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -15,6 +16,8 @@ struct Attitude {
     return fh_m + pitch_rad * (length_m - x_m) - roll_rad * y_m;
   }
 
+  // [attitude]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<Attitude>& table();
   static ParamList params();  // the [attitude] section
   static Attitude from(const Params& p);
 };

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -15,7 +16,7 @@ struct DynamicsOptions {
   // by spectral_radius; 1 is average acceleration) or "newmark" (beta, gamma: CML's).
   std::string integrator = "generalized_alpha";
   double spectral_radius = 0.9;     // rho_inf of generalized-alpha, in [0, 1]
-  double beta = 0.25, gamma = 0.5;  // Newmark (average acceleration: unconditionally stable, 2nd order)
+  double newmark_beta = 0.25, newmark_gamma = 0.5;  // Newmark (average acceleration: unconditionally stable, 2nd order)
   std::string film_scheme = "bdf2";  // squeeze term: "bdf2" (second order) or "backward_euler"
   double step_error_tolerance_m = 0; // > 0: sub-steps chosen from the local error estimate (m of spacing)
   double force_tolerance = 1e-4;    // coupling iterations stop when every force changes by less than
@@ -39,6 +40,10 @@ struct DynamicsOptions {
   double snapshot_every_s = 0;      // simulated time between field snapshots in the checkpoint file (0: none)
   bool progress = true;             // progress display on stderr
 
+  // The [dynamics] keys, one declaration each (key, member, unit, range, doc; the
+  // default is the member's initializer above): params() documents them, from()
+  // reads them, table().value() writes them back (summary.json).
+  static const ParamTable<DynamicsOptions>& table();
   static ParamList params();
   static DynamicsOptions from(const Params& p);
 };

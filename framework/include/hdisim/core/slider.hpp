@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -31,6 +32,8 @@ struct SliderSpec {
   // Mass, inertia and mass centre, with the defaults above filled in.
   SliderBody body() const;
 
+  // [slider]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<SliderSpec>& table();
   static ParamList params();
   static SliderSpec from(const Params& p);
 };
@@ -39,6 +42,8 @@ struct OutputSpec {
   std::string dir;  // empty: the command's default folder (cli/result_dir.hpp, output_dir)
   bool plots = true;
 
+  // [output]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<OutputSpec>& table();
   static ParamList params();  // the [output] section
   static OutputSpec from(const Params& p);
 };

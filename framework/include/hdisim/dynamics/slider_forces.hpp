@@ -64,6 +64,8 @@ class SliderForces {
   // The film's memory, for a cut step's backup and for checkpoints; restoring it
   // makes the next evaluation integrate the squeeze term as from that state.
   FilmState film_state() const;
+  // film_state() into `into`, reusing its buffers (a step's backup allocates nothing).
+  void save_film(FilmState& into) const;
   void restore_film(const FilmState& f);
   // The next step's film solve starts from the last film, not from the pressure
   // extrapolated through the last two (a restart point: a resumed run has only one).

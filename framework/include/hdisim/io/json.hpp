@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hdisim/params.hpp"
+
 namespace hdisim::io {
 
 class Json {
@@ -48,6 +50,10 @@ class Json {
  private:
   nlohmann::ordered_json value_;
 };
+
+// A parameter's value as JSON (a number, a boolean, a string or an array of numbers):
+// settings written back from a ParamTable (summary.json).
+Json param_json(const ParamValue& v);
 
 // Parses a JSON file. Throws std::runtime_error "FILE:LINE:COLUMN: error: malformed
 // JSON: ..." for bad text, "FILE: error: cannot read ..." when it cannot be opened.

@@ -16,6 +16,7 @@
 #include "hdisim/core/grid.hpp"
 #include "hdisim/disk_profile.hpp"
 #include "hdisim/geometry/recess_map.hpp"
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 #include "hdisim/reynolds/film_response.hpp"
 #include "hdisim/reynolds/shear_options.hpp"
@@ -48,6 +49,8 @@ struct ReynoldsOptions {
   // at every Newton step (slower, same answer to the tolerance).
   bool reuse_preconditioner = true;
 
+  // [solver]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<ReynoldsOptions>& table();
   static ParamList params();  // the [solver] section
   static ReynoldsOptions from(const Params& p);
 };

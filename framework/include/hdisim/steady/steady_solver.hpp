@@ -14,6 +14,7 @@
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/loads/surface_forces.hpp"
 #include "hdisim/loads/wrench.hpp"
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 #include "hdisim/suspension_model.hpp"
@@ -29,6 +30,8 @@ struct SteadyOptions {
   bool in_plane_moments = true;
   int stuck_iterations = 30;  // no progress for this many iterations: no equilibrium
 
+  // [steady]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<SteadyOptions>& table();
   static ParamList params();  // the [steady] section
   static SteadyOptions from(const Params& p);
 };

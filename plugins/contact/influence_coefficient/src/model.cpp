@@ -321,7 +321,15 @@ void InfluenceCoefficientContact::deformation(std::span<double> u) const {
 
 // [version, has layout, layout (10 numbers), auto dx, auto dy, cell pressures...]
 std::vector<double> InfluenceCoefficientContact::state() const {
-  std::vector<double> s{kStateVersion, layout_ ? 1.0 : 0.0};
+  std::vector<double> s;
+  save_state(s);
+  return s;
+}
+
+void InfluenceCoefficientContact::save_state(std::vector<double>& s) const {
+  s.clear();
+  s.push_back(kStateVersion);
+  s.push_back(layout_ ? 1.0 : 0.0);
   if (layout_) {
     const PatchLayout& l = *layout_;
     s.insert(s.end(), {double(l.ox), double(l.oy), double(l.nx), double(l.ny), l.dx_m, l.dy_m, l.cover_x0,
@@ -329,7 +337,6 @@ std::vector<double> InfluenceCoefficientContact::state() const {
     const auto p = elastic_->pressure_Pa();
     s.insert(s.end(), p.begin(), p.end());
   }
-  return s;
 }
 
 void InfluenceCoefficientContact::restore(std::span<const double> s) {

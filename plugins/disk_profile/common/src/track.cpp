@@ -1,40 +1,16 @@
 #include "disk_profile_common/track.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "hdisim/text.hpp"
+
 namespace hdisim::disk_track {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split_commas(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
-
-bool parse_number(const std::string& text, double& v) {
-  const char* begin = text.data();
-  if (!text.empty() && text[0] == '+') ++begin;  // from_chars refuses a leading '+'
-  const auto r = std::from_chars(begin, text.data() + text.size(), v);
-  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size();
-}
 
 std::string number(double v) {
   std::ostringstream os;
@@ -53,31 +29,30 @@ Track read_track_csv(const std::filesystem::path& file) {
     throw std::invalid_argument(name + ":" + std::to_string(line) + ": error: " + what);
   };
   Track t;
-  std::string line;
+  text::CsvRows rows(in);
   std::size_t number_of_line = 0;
   bool header_seen = false;
-  while (std::getline(in, line)) {
-    ++number_of_line;
-    const std::string text = trim(line);
-    if (text.empty() || text[0] == '#') continue;
-    const auto fields = split_commas(text);
+  while (rows.next()) {
+    number_of_line = rows.line();
+    const std::string& row = rows.text();
+    const auto& fields = rows.cells();
     if (!header_seen) {
       header_seen = true;
       double probe = 0;
-      if (parse_number(fields[0], probe))
+      if (text::parse_number(fields[0], probe))
         fail(number_of_line, "missing header: the first row must name the columns s_m,z_m (down-track position and "
-                             "height, metres), got '" + text + "'");
+                             "height, metres), got '" + row + "'");
       if (fields.size() != 2 || fields[0] != "s_m" || fields[1] != "z_m")
-        fail(number_of_line, "header '" + text + "': expected exactly the columns s_m,z_m (down-track position and "
+        fail(number_of_line, "header '" + row + "': expected exactly the columns s_m,z_m (down-track position and "
                              "height in metres; other units are not converted, rewrite the file in SI)");
       continue;
     }
     if (fields.size() != 2)
-      fail(number_of_line, "expected 2 values (s_m,z_m), got " + std::to_string(fields.size()) + ": '" + text + "'");
+      fail(number_of_line, "expected 2 values (s_m,z_m), got " + std::to_string(fields.size()) + ": '" + row + "'");
     double s = 0, z = 0;
-    if (!parse_number(fields[0], s) || !std::isfinite(s))
+    if (!text::parse_number(fields[0], s) || !std::isfinite(s))
       fail(number_of_line, "s_m: expected a finite number, got '" + fields[0] + "'");
-    if (!parse_number(fields[1], z) || !std::isfinite(z))
+    if (!text::parse_number(fields[1], z) || !std::isfinite(z))
       fail(number_of_line, "z_m: expected a finite number, got '" + fields[1] + "'");
     if (!t.s_m.empty() && !(s > t.s_m.back()))
       fail(number_of_line, "s_m must increase strictly down the file: " + number(s) + " follows " +
@@ -88,7 +63,7 @@ Track read_track_csv(const std::filesystem::path& file) {
   if (in.bad()) throw std::invalid_argument(name + ": error: read error");
   if (!header_seen) throw std::invalid_argument(name + ": error: empty track file (expected a header s_m,z_m and at least 2 rows)");
   if (t.s_m.size() < 2)
-    fail(number_of_line, "a track needs at least 2 rows, got " + std::to_string(t.s_m.size()));
+    fail(rows.line(), "a track needs at least 2 rows, got " + std::to_string(t.s_m.size()));
   return t;
 }
 

@@ -69,6 +69,7 @@ class InfluenceCoefficientContact : public ContactModel {
   bool local() const override { return false; }
   void deformation(std::span<double> u_m) const override;
   std::vector<double> state() const override;
+  void save_state(std::vector<double>& into) const override;
   void restore(std::span<const double> state) override;
 
   // Diagnostics (and tests): the current cells, their solver, how often a patch was laid out.

@@ -8,6 +8,8 @@
 #include <span>
 #include <stdexcept>
 
+#include "hdisim/law_slip.hpp"
+
 namespace hdisim::slip {
 
 // Kn = (sqrt(pi)/2)/D: the local Knudsen number in the Reynolds equation's D.
@@ -60,27 +62,6 @@ inline void fk_fit1990(double D, double& qp, double& dqp_dD) noexcept {
   dqp_dD = r.c1 - inv * inv * (r.cm1 + 2 * r.cm2 * inv);
 }
 
-// Throws unless the output spans match D (dQdD may be empty).
-inline void check_spans(std::span<const double> D, std::span<double> qbar, std::span<double> dqdD) {
-  if (qbar.size() != D.size() || (!dqdD.empty() && dqdD.size() != D.size()))
-    throw std::invalid_argument("flow_factor: Qbar and dQdD (unless empty) must have the size of D");
-}
-
-// Applies `law(D, qbar, dqbar)` over a field. The law is taken by value: a local copy
-// cannot alias the output arrays, so its coefficients stay in registers.
-template <class Law>
-inline void apply_law(const Law law, std::span<const double> D, std::span<double> qbar,
-                      std::span<double> dqdD) {
-  check_spans(D, qbar, dqdD);
-  const std::size_t n = D.size();
-  if (dqdD.empty()) {
-    for (std::size_t k = 0; k < n; ++k) {
-      double unused;
-      law(D[k], qbar[k], unused);
-    }
-  } else {
-    for (std::size_t k = 0; k < n; ++k) law(D[k], qbar[k], dqdD[k]);
-  }
-}
+// check_spans() and apply_law(), the field loop over one of these laws: hdisim/law_slip.hpp.
 
 }  // namespace hdisim::slip

@@ -1,5 +1,6 @@
-// Child processes of a study (Snakemake, the collecting script): spawned without a
-// shell, so paths need no quoting, and polled so the parent can report progress.
+// Child processes (a study's Snakemake and collecting script, the plot script):
+// spawned without a shell, so paths need no quoting, and polled so the parent can
+// report progress. The one way hdisim starts another program.
 #pragma once
 
 #include <sys/types.h>
@@ -9,11 +10,11 @@
 #include <string>
 #include <vector>
 
-namespace hdisim::study::detail {
+namespace hdisim::io {
 
 class Child {
  public:
-  // argv[0] is looked up on PATH. With `log`, stdout and stderr go to that file
+  // argv[0] is looked up on PATH (a name with a '/' is taken as it is). With `log`, stdout and stderr go to that file
   // (truncated); otherwise they are this process's. `own_group`: the child leads a
   // new process group, so a terminal's Ctrl-C reaches only the parent, which decides
   // how to pass it on. Throws std::runtime_error when argv[0] cannot be started.
@@ -39,4 +40,4 @@ class Child {
 // The full path of `program` on PATH, or empty.
 std::filesystem::path find_on_path(const std::string& program);
 
-}  // namespace hdisim::study::detail
+}  // namespace hdisim::io

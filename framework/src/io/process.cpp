@@ -1,4 +1,4 @@
-#include "process.hpp"
+#include "hdisim/io/process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace hdisim::study::detail {
+namespace hdisim::io {
 
 namespace {
 int exit_code(int status) {
@@ -125,4 +125,4 @@ void Child::signal(int sig) const {
   if (!status_ && pid_ > 0) ::kill(pid_, sig);
 }
 
-}  // namespace hdisim::study::detail
+}  // namespace hdisim::io
