@@ -8,41 +8,49 @@
 
 namespace hdisim {
 
-ParamList GridSpec::params() {
-  ParamList p;
-  p.integer("nx", 257, "Number of grid nodes along x (leading to trailing edge), both edges included.").min(5);
-  p.integer("ny", 257, "Number of grid nodes along y (across the width), both edges included.").min(5);
-  p.boolean("refine_features", true,
-            "Cluster nodes at the ABS's steps (rail edges, wall bands) and at the trailing edge.");
-  p.real("feature_ratio", 4.0, "1", "Uniform spacing divided by the finest spacing at a feature line.").min(1.0);
-  p.real("growth_ratio", 1.2, "1", "Largest ratio between neighbouring spacings of the stretched grid.")
-      .min(1.0, true)
-      .max(2.0);
-  p.real("max_spacing_ratio", 3.0, "1",
-         "Largest spacing divided by the uniform spacing: how coarse the grid may get far from features.")
-      .min(1.0);
-  p.reals("refine_x_m", std::vector<double>{}, "m",
-          "Extra refinement bands along x (slider frame, from the leading edge): [lo1, hi1, lo2, hi2, ...].");
-  p.reals("refine_x_factor", std::vector<double>{}, "1",
-          "Node density in each refine_x_m band relative to the uniform grid, one per band.")
-      .min(1.0);
-  p.reals("refine_y_m", std::vector<double>{}, "m",
-          "Extra refinement bands along y (slider frame, from the centre line): [lo1, hi1, ...].");
-  p.reals("refine_y_factor", std::vector<double>{}, "1",
-          "Node density in each refine_y_m band relative to the uniform grid, one per band.")
-      .min(1.0);
-  p.boolean("align_features", true,
-            "Move the nodes near each feature line (rail edges, steps) so that the line lies midway between "
-            "two nodes: no control volume then straddles a step, and the contact, adhesion and shear that "
-            "act per node see one depth in each (docs/geometry.md).");
-  p.real("squeeze_frequency_Hz", 1e6, "Hz",
-         "run and modes: nodes are clustered at the slider's outer edges so that the squeeze film's edge "
-         "layer at this frequency, h sqrt(p_a / (12 mu 2 pi f)) with h the edge's spacing at [attitude], gets "
-         "two cells (the air-bearing modes' stiffness and damping come from it, docs/physics/modes.md). 0: no "
-         "such clustering. steady and pressure have no squeeze term and ignore it.")
-      .non_negative();
-  return p;
+const ParamTable<GridSpec>& GridSpec::table() {
+  static const ParamTable<GridSpec> table = [] {
+    ParamTable<GridSpec> t;
+    t.integer("nx", &GridSpec::nx,
+              "Number of grid nodes along x (leading to trailing edge), both edges included.").min(5);
+    t.integer("ny", &GridSpec::ny, "Number of grid nodes along y (across the width), both edges included.").min(5);
+    t.boolean("refine_features", &GridSpec::refine_features,
+              "Cluster nodes at the ABS's steps (rail edges, wall bands) and at the trailing edge.");
+    t.real("feature_ratio", &GridSpec::feature_ratio, "1",
+           "Uniform spacing divided by the finest spacing at a feature line.").min(1.0);
+    t.real("growth_ratio", &GridSpec::growth_ratio, "1",
+           "Largest ratio between neighbouring spacings of the stretched grid.")
+        .min(1.0, true)
+        .max(2.0);
+    t.real("max_spacing_ratio", &GridSpec::max_spacing_ratio, "1",
+           "Largest spacing divided by the uniform spacing: how coarse the grid may get far from features.")
+        .min(1.0);
+    t.reals("refine_x_m", &GridSpec::refine_x_m, "m",
+            "Extra refinement bands along x (slider frame, from the leading edge): [lo1, hi1, lo2, hi2, ...].");
+    t.reals("refine_x_factor", &GridSpec::refine_x_factor, "1",
+            "Node density in each refine_x_m band relative to the uniform grid, one per band.")
+        .min(1.0);
+    t.reals("refine_y_m", &GridSpec::refine_y_m, "m",
+            "Extra refinement bands along y (slider frame, from the centre line): [lo1, hi1, ...].");
+    t.reals("refine_y_factor", &GridSpec::refine_y_factor, "1",
+            "Node density in each refine_y_m band relative to the uniform grid, one per band.")
+        .min(1.0);
+    t.boolean("align_features", &GridSpec::align_features,
+              "Move the nodes near each feature line (rail edges, steps) so that the line lies midway between "
+              "two nodes: no control volume then straddles a step, and the contact, adhesion and shear that "
+              "act per node see one depth in each (docs/geometry.md).");
+    t.real("squeeze_frequency_Hz", &GridSpec::squeeze_frequency_Hz, "Hz",
+           "run and modes: nodes are clustered at the slider's outer edges so that the squeeze film's edge "
+           "layer at this frequency, h sqrt(p_a / (12 mu 2 pi f)) with h the edge's spacing at [attitude], gets "
+           "two cells (the air-bearing modes' stiffness and damping come from it, docs/physics/modes.md). 0: no "
+           "such clustering. steady and pressure have no squeeze term and ignore it.")
+        .non_negative();
+    return t;
+  }();
+  return table;
 }
+
+ParamList GridSpec::params() { return table().list(); }
 
 namespace {
 std::optional<GridSpec::Problem> band_problem(const std::vector<double>& bands, const std::vector<double>& factors,
@@ -80,22 +88,7 @@ GridSpec GridSpec::from(const Params& p) {
   return s;
 }
 
-GridSpec GridSpec::read(const Params& p) {
-  GridSpec s;
-  s.nx = std::size_t(p.integer("nx"));
-  s.ny = std::size_t(p.integer("ny"));
-  s.refine_features = p.boolean("refine_features");
-  s.feature_ratio = p.real("feature_ratio");
-  s.growth_ratio = p.real("growth_ratio");
-  s.max_spacing_ratio = p.real("max_spacing_ratio");
-  s.refine_x_m = p.reals("refine_x_m");
-  s.refine_x_factor = p.reals("refine_x_factor");
-  s.refine_y_m = p.reals("refine_y_m");
-  s.refine_y_factor = p.reals("refine_y_factor");
-  s.align_features = p.boolean("align_features");
-  s.squeeze_frequency_Hz = p.real("squeeze_frequency_Hz");
-  return s;
-}
+GridSpec GridSpec::read(const Params& p) { return table().read(p); }
 
 namespace {
 

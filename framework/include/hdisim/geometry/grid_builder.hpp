@@ -19,6 +19,7 @@
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/grid.hpp"
 #include "hdisim/geometry/recess_map.hpp"
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -38,6 +39,8 @@ struct GridSpec {
   // squeeze film's edge layer at this frequency (0: none). See squeeze_edge_layers.
   double squeeze_frequency_Hz = 1e6;
 
+  // [grid]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<GridSpec>& table();
   static ParamList params();  // the [grid] section
   // The values as given, unchecked.
   static GridSpec read(const Params& p);
