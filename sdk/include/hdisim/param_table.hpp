@@ -65,6 +65,17 @@ class ParamTable {
     return list_.reals(key, defaults_.*member, std::move(unit), std::move(doc));
   }
 
+  // A key whose member holds its value converted (a list parsed into flags, a choice
+  // read into an enum): a String parameter whose default is `write` of the member's
+  // initializer. `read(text)` gives the member's value (throwing
+  // std::invalid_argument naming the key for text it refuses), `write(value)` the text.
+  template <class M, class Read, class Write>
+  Builder string_as(const std::string& key, M T::*member, std::string doc, Read read, Write write) {
+    bind(key, [member, read](const Params& p, const std::string& k, T& t) { t.*member = read(p.string(k)); },
+         [member, write](const T& t) { return ParamValue(std::string(write(t.*member))); });
+    return list_.string(key, std::string(write(defaults_.*member)), std::move(doc));
+  }
+
   // The documented declarations, in declaration order.
   const ParamList& list() const { return list_; }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -18,6 +19,8 @@ struct ModesOptions {
   double min_participation = 0.1;         // modes below it are the film's own, not the slider's
   double max_damping_ratio = 0.3;         // more damped roots are relaxation, not oscillation
 
+  // [modes]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<ModesOptions>& table();
   static ParamList params();
   // Throws std::invalid_argument "[modes] <key>: ..." for a bad band or DOF list.
   static ModesOptions from(const Params& p);
@@ -25,6 +28,8 @@ struct ModesOptions {
 
 // "z,pitch,roll" -> mask; throws std::invalid_argument naming the unknown entry.
 std::array<bool, 6> parse_dofs(const std::string& text);
+// The mask as the config writes it: "z,pitch,roll" (kDofNames' order).
+std::string dofs_text(const std::array<bool, 6>& dofs);
 extern const std::array<const char*, 6> kDofNames;  // z, pitch, roll, x, y, yaw
 
 }  // namespace hdisim

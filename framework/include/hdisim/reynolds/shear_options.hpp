@@ -9,6 +9,7 @@
 // default factors, as CML Air's force.f90 (subroutine shear) computes it.
 #pragma once
 
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -17,6 +18,8 @@ struct ShearOptions {
   enum class MeanFreePath { Local, Ambient };
   MeanFreePath mean_free_path = MeanFreePath::Local;
 
+  // [shear]: one declaration per key (ParamTable; defaults are the initializers above).
+  static const ParamTable<ShearOptions>& table();
   static ParamList params();  // the [shear] section
   static ShearOptions from(const Params& p);
 };
