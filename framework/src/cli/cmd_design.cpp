@@ -28,10 +28,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   if (args.value("cores")) options.cores = int(positive_option(args, "design", "cores", std::numeric_limits<int>::max()));
   PluginRegistry registry = make_registry(args);
   const design::Design d = design::load_design(args.positional(0), registry, args.value("output").value_or(""));
-  const design::Outcome r = design::run_design(d, registry, options, out);
-  if (r.best < 0 || !r.evaluations[std::size_t(r.best)].feasible())
-    throw std::runtime_error("no feasible design among the " + std::to_string(r.evaluations.size()) + " evaluations" +
-                             (r.best >= 0 ? "; the least infeasible is in best_config.toml and summary.json" : ""));
+  design::require_feasible(design::run_design(d, registry, options, out));
   return kExitOk;
 }
 

@@ -36,8 +36,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   if (args.positional(0) != "cml")
     throw UsageError("unknown export format '" + args.positional(0) + "' (known: cml)");
   PluginRegistry registry = make_registry(args);
-  std::vector<std::string> overrides = args.values("set");
-  const RunConfig config = load_config(args.positional(1), overrides, registry);
+  const RunConfig config = load_config(args.positional(1), args.values("set"), registry);
   const std::filesystem::path dir = args.value("output") ? std::filesystem::path(*args.value("output"))
                                                           : output_dir(config, "export");
   const CmlExportFiles e = export_cml_files(config, registry, dir, args.flag("force"));

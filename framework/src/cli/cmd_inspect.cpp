@@ -1,5 +1,4 @@
 // hdisim inspect KIND MODEL: dispatch to the kinds of framework/src/cli/inspect_*.cpp.
-#include <charconv>
 #include <cmath>
 
 #include "hdisim/cli/cli.hpp"
@@ -8,6 +7,7 @@
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/inspect/plugin_list.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/text.hpp"
 
 #define HDISIM_INSPECT_KINDS(X) \
   X(slip)                       \
@@ -65,34 +65,23 @@ int run(const ParsedArgs& args, std::ostream& out) {
 
 }  // namespace
 
-RunConfig inspect_config(const std::string& kind, const std::string& model, const ParsedArgs& args,
-                         PluginRegistry& registry) {
-  return plugin_config(kind, model, args.values("set"), registry);
-}
-
 Params inspect_plugin_params(const std::string& kind, const std::string& model, const ParsedArgs& args,
                              PluginRegistry& registry) {
-  return inspect_config(kind, model, args, registry).plugin(kind)->params;
+  return plugin_config(kind, model, args.values("set"), registry).plugin(kind)->params;
 }
 
 std::vector<double> number_list(const ParsedArgs& args, const std::string& name, const std::string& fallback,
                                 bool allow_any_sign) {
-  const std::string text = args.value(name).value_or(fallback);
   std::vector<double> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
+  for (const std::string& item : text::split(args.value(name).value_or(fallback))) {
     double d = 0;
-    auto r = std::from_chars(item.data(), item.data() + item.size(), d);
-    if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size())
+    if (!text::parse_number(item, d))
       throw UsageError("hdisim inspect: --" + name + ": '" + item + "' is not a number (expected e.g. --" + name +
                        " " + fallback + ")");
     if (!std::isfinite(d) || (!allow_any_sign && !(d > 0)))
       throw std::invalid_argument("--" + name + ": every value must be a finite number" +
                                   (allow_any_sign ? "" : " > 0") + ", got " + item);
     out.push_back(d);
-    start = comma + 1;
   }
   return out;
 }

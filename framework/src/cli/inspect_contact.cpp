@@ -25,15 +25,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   PluginRegistry registry = make_registry(args);
   auto contact =
       registry.create<ContactModel>(kind::contact, model, inspect_plugin_params(kind::contact, model, args, registry));
-  const ContactSurface surface = read_contact_surface(*surface_file);
-  const ContactProbe r =
-      by_load ? contact_at_load(*contact, surface, target) : contact_at_approach(*contact, surface, target);
-  if (!r.report.converged)  // contact_at_* throw first; kept so no unconverged result is ever printed
-    throw std::runtime_error("the contact model did not converge");
-
-  const io::Json j = contact_probe_json(model, *surface_file, surface, r, by_load ? std::optional(target) : std::nullopt);
-  if (const auto dir = args.value("output")) write_contact_probe(*dir, model, j, surface, r);
-  out << j.dump() << "\n";
+  out << inspect_contact_probe(*contact, model, *surface_file, by_load, target, args.value("output")).dump() << "\n";
   return kExitOk;
 }
 

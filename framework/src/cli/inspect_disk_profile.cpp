@@ -4,6 +4,7 @@
 #include "hdisim/cli/inspect.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/inspect/plugin_laws.hpp"
+#include "hdisim/inspect/plugin_list.hpp"
 
 namespace hdisim::cli {
 
@@ -20,7 +21,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   const double duration = one_number(args, "duration", "1e-3"), dt = one_number(args, "dt", "1e-7");
   const std::size_t samples = track_samples(duration, dt);
   PluginRegistry registry = make_registry(args);
-  const RunConfig config = inspect_config(kind::disk_profile, model, args, registry);
+  const RunConfig config = plugin_config(kind::disk_profile, model, args.values("set"), registry);
   const DiskMotion motion = disk_motion_from(config.section("disk"));
   auto profile = registry.create<DiskProfile>(kind::disk_profile, model, config.plugin(kind::disk_profile)->params);
   const DiskTrack track = sample_disk_track(*profile, motion, samples, dt);

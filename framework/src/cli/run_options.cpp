@@ -4,6 +4,7 @@
 
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/text.hpp"
 
 namespace hdisim::cli {
 
@@ -35,24 +36,11 @@ PluginRegistry make_registry(const ParsedArgs& args) {
   return registry;
 }
 
-namespace {
-// -o takes any path verbatim, so write it as a TOML string rather than a bare word
-// (a folder named `123` or `true` must not turn into a number or a boolean).
-std::string toml_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-}  // namespace
-
 RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry, const std::vector<std::string>& extra) {
   std::vector<std::string> overrides = args.values("set");
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const auto dir = args.value("output");
-  if (dir) overrides.push_back("output.dir=" + toml_string(*dir));
+  if (dir) overrides.push_back("output.dir=" + text::toml_quoted(*dir));  // -o takes any path verbatim
   RunConfig config = load_config(args.positional(0), overrides, registry);
   if (dir) config.origins["output.dir"] = {"-o " + *dir, 0, 0};
   for (const auto& w : config.warnings) std::cerr << w << "\n";
@@ -111,24 +99,12 @@ long positive_option(const ParsedArgs& args, const std::string& command, const s
   return n;
 }
 
-namespace {
-// A word as a POSIX shell reads it back: as is when it holds only safe characters.
-std::string shell_word(const std::string& s) {
-  const bool safe = !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                      "0123456789_./=+,:@%-") == std::string::npos;
-  if (safe) return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-}  // namespace
-
 std::string repeat_command(const std::string& command, const ParsedArgs& args, const std::filesystem::path& dir,
                            const std::string& extra) {
-  std::string line = "hdisim " + command + " " + shell_word(args.positional(0));
-  for (const auto& s : args.values("set")) line += " --set " + shell_word(s);
-  for (const auto& p : args.values("plugin-path")) line += " --plugin-path " + shell_word(p);
-  line += " -o " + shell_word(dir.string());
+  std::string line = "hdisim " + command + " " + text::shell_word(args.positional(0));
+  for (const auto& s : args.values("set")) line += " --set " + text::shell_word(s);
+  for (const auto& p : args.values("plugin-path")) line += " --plugin-path " + text::shell_word(p);
+  line += " -o " + text::shell_word(dir.string());
   if (!extra.empty()) line += " " + extra;
   return line;
 }

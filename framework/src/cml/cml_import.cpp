@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "hdisim/geometry/geometry_error.hpp"
+#include "hdisim/text.hpp"
 
 namespace hdisim {
 
@@ -22,15 +23,6 @@ std::string num(double v) {
   std::string s(buf);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
-}
-
-std::string toml_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 std::string comment_block(const std::string& text) {
@@ -175,7 +167,7 @@ struct Importer {
     for (const auto& [k, v] : {std::pair<const char*, double>{"length_m", L}, {"width_m", W},
                                {"thickness_m", rail.thickness_m}})
       w.key(k, num(v), rail.source, 3, "L W T");
-    w.key("abs", toml_quoted(abs_in_config), rail.source, 0, "the rail file");
+    w.key("abs", text::toml_quoted(abs_in_config), rail.source, 0, "the rail file");
   }
 
   // [disk]: the first radius, skew and rpm; the altitudes CML would not run
@@ -259,20 +251,20 @@ struct Importer {
     } else {
       w.comment("CML imodel = " + std::to_string(run.imodel));
     }
-    w.key("model", toml_quoted(slip), run.source, run.line("imodel"), "imodel");
+    w.key("model", text::toml_quoted(slip), run.source, run.line("imodel"), "imodel");
     if (run.accommodation != 1)
       warn.push_back(at("accommodation") + "accommodation coefficient " + num(run.accommodation) +
                      " is not imported: hdisim's slip models assume full accommodation");
 
     w.section("shear");
     w.comment("CML Air's air shear uses the ambient mean free path, mu U / (h + 2 lambda_a) (force.f90)");
-    w.key("mean_free_path", toml_quoted("ambient"), run.source, 0, "CML Air's shear rule");
+    w.key("mean_free_path", text::toml_quoted("ambient"), run.source, 0, "CML Air's shear rule");
   }
 
   // [suspension]: the linear suspension's load, offsets, torques and stiffnesses
   void suspension() {
     w.section("suspension");
-    w.key("model", toml_quoted("linear"), run.source, 0, "Load Parameters");
+    w.key("model", text::toml_quoted("linear"), run.source, 0, "Load Parameters");
     w.real("preload_N", run.f0_kg * g, run, "f0", "f0 = " + num(run.f0_kg) + " kg x 9.81 N/kg, CML's");
     w.real("load_x_offset_m", run.xf0_m, run, "xf0");
     w.real("load_y_offset_m", run.yf0_m, run, "yf0");
@@ -307,7 +299,7 @@ struct Importer {
       w.section("adhesion");
       w.comment(run.imf_from_icmodel ? "CML icmodel = 3 (the old switch): intermolecular force on, no contact"
                                      : "CML use_imf = 1: the intermolecular force p = -A/(6 pi h^3) + B/(45 pi h^9)");
-      w.key("model", toml_quoted("lennard_jones"), run.source, run.line(run.imf_from_icmodel ? "icmodel" : "use_imf"),
+      w.key("model", text::toml_quoted("lennard_jones"), run.source, run.line(run.imf_from_icmodel ? "icmodel" : "use_imf"),
             run.imf_from_icmodel ? "icmodel" : "use_imf");
       w.real("hamaker_A_J", run.imf_a_J, run, "ConstantA");
       // CML's ProcessParameter: with a contact model on, the repulsive term is dropped
@@ -324,7 +316,7 @@ struct Importer {
       w.section("contact");
       w.comment("CML icmodel = " + std::to_string(run.icmodel) + (gw ? " (Greenwood-Williamson)" : " (Chang-Etsion-Bogy)") +
                 "; CML's eyoung enters the asperity law as the composite modulus");
-      w.key("model", toml_quoted(model), run.source, run.line("icmodel"), "icmodel");
+      w.key("model", text::toml_quoted(model), run.source, run.line("icmodel"), "icmodel");
       w.real("asperity_height_std_m", run.asperity_sigma_m, run, "stdasp");
       w.real("asperity_density_m2", run.asperity_density_m2, run, "dnsasp");
       w.real("asperity_radius_m", run.asperity_radius_m, run, "rdsasp");
@@ -334,7 +326,7 @@ struct Importer {
       out.plugins["contact"] = model;
       w.section("friction");
       w.comment("CML frcoe: Coulomb friction on the asperity contact pressure");
-      w.key("model", toml_quoted("coulomb"), run.source, run.line("frcoe"), "frcoe");
+      w.key("model", text::toml_quoted("coulomb"), run.source, run.line("frcoe"), "frcoe");
       w.real("friction_coefficient", run.friction, run, "frcoe");
       out.plugins["friction"] = "coulomb";
     }
@@ -386,7 +378,7 @@ CmlImport cml_to_config(const CmlRun& run, const CmlRailFile& rail, const std::s
   Writer& w = imp.w;
   if (!output_dir.empty()) {
     w.section("output");
-    w.key("dir", toml_quoted(output_dir), run.source, 0, "");
+    w.key("dir", text::toml_quoted(output_dir), run.source, 0, "");
   }
   out.toml = out.toml_without({});
   return out;

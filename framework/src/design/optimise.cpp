@@ -454,4 +454,10 @@ Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& 
   return o;
 }
 
+void require_feasible(const Outcome& r) {
+  if (r.best < 0 || !r.evaluations[std::size_t(r.best)].feasible())
+    throw std::runtime_error("no feasible design among the " + std::to_string(r.evaluations.size()) + " evaluations" +
+                             (r.best >= 0 ? "; the least infeasible is in best_config.toml and summary.json" : ""));
+}
+
 }  // namespace hdisim::design

@@ -86,6 +86,17 @@ io::Json contact_probe_json(const std::string& model, const std::string& surface
   return j;
 }
 
+io::Json inspect_contact_probe(ContactModel& contact, const std::string& model, const std::string& surface_file,
+                               bool by_load, double target, const std::optional<std::string>& dir) {
+  const ContactSurface surface = read_contact_surface(surface_file);
+  const ContactProbe r = by_load ? contact_at_load(contact, surface, target) : contact_at_approach(contact, surface, target);
+  if (!r.report.converged)  // contact_at_* throw first; kept so no unconverged result is ever printed
+    throw std::runtime_error("the contact model did not converge");
+  const io::Json j = contact_probe_json(model, surface_file, surface, r, by_load ? std::optional(target) : std::nullopt);
+  if (dir) write_contact_probe(*dir, model, j, surface, r);
+  return j;
+}
+
 void write_contact_probe(const std::filesystem::path& dir, const std::string& model, const io::Json& json,
                          const ContactSurface& surface, const ContactProbe& r) {
   std::filesystem::create_directories(dir);

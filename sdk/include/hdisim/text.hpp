@@ -40,6 +40,28 @@ inline std::vector<std::string> split(std::string_view line, char separator = ',
   }
 }
 
+// `s` as a TOML basic string: in double quotes, quotes and backslashes escaped (so a
+// path such as `123` or `true` stays a string).
+inline std::string toml_quoted(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// `s` as one word a POSIX shell reads back unchanged: as is when it holds only safe
+// characters, else in single quotes.
+inline std::string shell_word(std::string_view s) {
+  const bool safe = !s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                      "0123456789_./=+,:@%-") == std::string_view::npos;
+  if (safe) return std::string(s);
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 // True when the whole of `s` is one number (a leading '+' allowed, which
 // std::from_chars refuses); `v` is then its value. "inf" and "nan" parse.
 inline bool parse_number(std::string_view s, double& v) {

@@ -28,10 +28,6 @@ struct InspectKind {
 // Throws PluginError for an unknown model, listing the valid ones.
 Params inspect_plugin_params(const std::string& kind, const std::string& model, const ParsedArgs& args,
                              PluginRegistry& registry);
-// The same, keeping the whole checked config: SECTION.KEY=VALUE overrides also set the
-// framework sections (e.g. --set disk.rpm=7200), defaults filled.
-RunConfig inspect_config(const std::string& kind, const std::string& model, const ParsedArgs& args,
-                         PluginRegistry& registry);
 
 // Comma-separated numbers of option --NAME (or `fallback` when absent); each finite
 // and > 0 unless `allow_any_sign`. A malformed item is a UsageError naming the option.

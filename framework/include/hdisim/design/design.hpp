@@ -138,4 +138,7 @@ void score(const Design& d, Evaluation& e);
 // convergence.csv/.png and summary.json in d.output_dir.
 Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& options, std::ostream& out);
 
+// Throws std::runtime_error naming the count when no evaluation was feasible.
+void require_feasible(const Outcome& r);
+
 }  // namespace hdisim::design

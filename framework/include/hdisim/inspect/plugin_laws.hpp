@@ -44,6 +44,11 @@ io::Json contact_probe_json(const std::string& model, const std::string& surface
 void write_contact_probe(const std::filesystem::path& dir, const std::string& model, const io::Json& json,
                          const ContactSurface& surface, const ContactProbe& r);
 
+// `hdisim inspect contact`: the surface file pressed at a load (by_load) or by an
+// approach `target`, the probe's JSON, and with `dir` its files too.
+io::Json inspect_contact_probe(ContactModel& contact, const std::string& model, const std::string& surface_file,
+                               bool by_load, double target, const std::optional<std::string>& dir);
+
 // The track a disk profile puts under the slider centre, sampled every dt as a
 // dynamic run would.
 struct DiskTrack {
