@@ -13,6 +13,7 @@
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 #include "ic_contact/elastic_patch.hpp"
 
 namespace {
@@ -106,7 +107,7 @@ BENCHMARK(BM_HertzWarm)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 // transfer), warm-started from the solution at a spacing 0.01 nm larger.
 void BM_FemtoPadWarm(benchmark::State& state) {
   static hdisim::PluginRegistry registry = hdisim::PluginRegistry::with_defaults();
-  const auto config = hdisim::load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml",
+  const auto config = hdisim::load_config(hdisim::run_schema(), std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml",
                                           {"contact.model=\"influence_coefficient\"", "contact.offset_m=3e-9",
                                            "attitude.fh_m=0.5e-9"},
                                           registry);

@@ -10,11 +10,12 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/modes/modes_run.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
 hdisim::RunConfig config(int n, hdisim::PluginRegistry& registry) {
-  return hdisim::load_config(std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml",
+  return hdisim::load_config(hdisim::run_schema(), std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml",
                              {"grid.nx=" + std::to_string(n), "grid.ny=" + std::to_string(n), "output.plots=false"},
                              registry);
 }

@@ -12,6 +12,7 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ void BM_SteadyCmlFemto(benchmark::State& state) {
   }
   auto registry = hdisim::PluginRegistry::with_defaults();
   registry.scan(HDISIM_PLUGIN_DIR);
-  const auto config = hdisim::load_config_text(hdisim::bench::cml_femto_config(n), "cml_femto_bench.toml", {}, registry);
+  const auto config = hdisim::load_config_text(hdisim::run_schema(), hdisim::bench::cml_femto_config(n), "cml_femto_bench.toml", {}, registry);
   for (auto _ : state) {
     state.PauseTiming();
     // A fresh solver each round: the cold path a user meets, geometry sampling excluded.

@@ -34,10 +34,11 @@
 #include "cml_femto_case.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/slider_forces.hpp"
 #include "hdisim/dynamics/time_stepper.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
@@ -78,9 +79,9 @@ std::unique_ptr<Flight> make_flight(const std::string& which, int n, int threads
   const std::vector<std::string> overrides{"grid.nx=" + std::to_string(n), "grid.ny=" + std::to_string(n),
                                            "solver.threads=" + std::to_string(threads)};
   const RunConfig config =
-      which.starts_with("mtp") ? load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides,
+      which.starts_with("mtp") ? load_config(run_schema(), std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides,
                                    registry)
-                     : load_config_text(cml_config(n), "cml_femto_bench.toml", overrides, registry);
+                     : load_config_text(run_schema(), cml_config(n), "cml_femto_bench.toml", overrides, registry);
   auto f = std::make_unique<Flight>();
   f->c = make_case(config, registry);
   // The flight starts from the steady flying attitude (not timed).
@@ -219,9 +220,9 @@ Stepping& stepping(const std::string& which, int n, int threads, int release) {
   const std::vector<std::string> overrides{"grid.nx=" + std::to_string(n), "grid.ny=" + std::to_string(n),
                                            "solver.threads=" + std::to_string(threads), "dynamics.progress=false"};
   const RunConfig config =
-      which == "mtp" ? load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides,
+      which == "mtp" ? load_config(run_schema(), std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides,
                                    registry)
-                     : load_config_text(cml_config(n), "cml_femto_bench.toml", overrides, registry);
+                     : load_config_text(run_schema(), cml_config(n), "cml_femto_bench.toml", overrides, registry);
   auto r = std::make_unique<Stepping>();
   r->c = make_case(config, registry);
   r->o = DynamicsOptions::from(config.section("dynamics"));

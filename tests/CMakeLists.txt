@@ -6,6 +6,10 @@ include(GoogleTest)
 # Plugin tests load plugins through the registry and need nothing else.
 set(HDISIM_TEST_LIBS_slip hdisim_plugin)
 set(HDISIM_TEST_LIBS_suspension hdisim_plugin)
+# Tests that load run configs below the layer that assembles its schema link it too.
+set(HDISIM_TEST_LIBS_config hdisim_sections)
+set(HDISIM_TEST_LIBS_dynamics hdisim_sections)
+set(HDISIM_TEST_LIBS_modes hdisim_sections)
 
 file(GLOB HDISIM_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${HDISIM_TEST_DIRS})

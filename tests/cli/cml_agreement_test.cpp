@@ -14,6 +14,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -53,7 +54,7 @@ Flight fly(const std::string& face_depth) {
   reg.scan(HDISIM_PLUGIN_DIR);
   const CmlRailFile rail = read_cml_rail(kData / "Rail.dat");
   const CmlImport imp = cml_to_config(read_cml_run(kData / "Run.dat"), rail, (kData / "Rail.dat").string());
-  const RunConfig cfg = load_config_text(imp.toml, "femto_mtp.toml", {"solver.face_depth=" + face_depth}, reg);
+  const RunConfig cfg = load_config_text(run_schema(), imp.toml, "femto_mtp.toml", {"solver.face_depth=" + face_depth}, reg);
   SliderCase c = make_case(cfg, reg);
   std::vector<double> ex, ey;  // every rail vertex: the MTP's rails are rectangles along x and y
   for (const auto& r : rail.rails)

@@ -13,6 +13,7 @@
 #include "hdisim/cml/cml_exchange.hpp"
 #include "hdisim/geometry/cml_rail.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -106,7 +107,7 @@ TEST(CmlExport, ImportExportImportKeepsEveryValue) {
 // The run values as CML reads them back: units converted, y bands from the ID edge.
 TEST(CmlExport, RunValuesInCmlsUnits) {
   PluginRegistry reg = registry();
-  const RunConfig cfg = load_config(kData / "femto_mtp_fk.toml", {}, reg);
+  const RunConfig cfg = load_config(run_schema(), kData / "femto_mtp_fk.toml", {}, reg);
   const CmlExport e = cml_from_config(cfg, reg);
   const CmlRun back = parse_cml_run(write_cml_run(e.run), "Run.dat");
   EXPECT_DOUBLE_EQ(back.f0_kg, 0.0147 / 9.81);

@@ -12,6 +12,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::test {
 
@@ -22,7 +23,7 @@ inline RunConfig imported_config(const CmlImport& imp, const std::filesystem::pa
   std::vector<std::string> missing;
   for (const auto& [kind, model] : imp.plugins)
     if (!reg.find(kind, model)) missing.push_back(kind);
-  RunConfig cfg = load_config_text(imp.toml_without(missing), config_path.string(), {}, reg);
+  RunConfig cfg = load_config_text(run_schema(), imp.toml_without(missing), config_path.string(), {}, reg);
   cfg.path = config_path;
   const toml::table t = toml::parse(imp.toml);
   for (const auto& kind : missing) {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "cli_test_support.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/io/hdf5_file.hpp"
 #include "hdisim/io/json.hpp"
@@ -103,7 +104,15 @@ TEST(RunCommand, WritesItsHistorySpectraAndSummary) {
   EXPECT_FALSE(s["signals"]["fh_min_m"]["peaks"].empty());
   EXPECT_TRUE(fs::exists(ref.dir / "out" / "spectra.csv"));
   EXPECT_EQ(slurp(ref.dir / "out" / "spectra.csv").substr(0, 22), "f_Hz,fh_min_m2_per_Hz,");
-  EXPECT_TRUE(fs::exists(ref.dir / "out" / "checkpoint.h5"));
+  ASSERT_TRUE(fs::exists(ref.dir / "out" / "checkpoint.h5"));
+  // The checkpoint keeps every [dynamics] setting, as the declarations write them.
+  const hdisim::io::Hdf5Reader cp(ref.dir / "out" / "checkpoint.h5");
+  const auto& table = hdisim::DynamicsOptions::table();
+  for (const auto& spec : table.list().specs())
+    EXPECT_TRUE(cp.has_attribute("settings/dynamics", spec.name)) << spec.name;
+  EXPECT_EQ(cp.real_attribute("settings/dynamics", "dt_s"), s["settings"]["dt_s"].get<double>());
+  EXPECT_EQ(cp.string_attribute("settings/dynamics", "integrator"), s["settings"]["integrator"].get<std::string>());
+  EXPECT_EQ(cp.integer_attribute("settings/dynamics", "progress"), 0);
 }
 
 TEST(RunCommand, ResumeContinuesAsTheUninterruptedRun) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace config_test {
 
@@ -31,7 +32,7 @@ struct Failure {
 inline Failure failure(const std::string& toml, const std::vector<std::string>& overrides = {}) {
   auto registry = fixtures();
   try {
-    hdisim::load_config_text(toml, "run.toml", overrides, registry);
+    hdisim::load_config_text(hdisim::run_schema(), toml, "run.toml", overrides, registry);
   } catch (const hdisim::ConfigError& e) {
     return {e.what(), e.line(), e.column(), e.key()};
   }
@@ -41,7 +42,7 @@ inline Failure failure(const std::string& toml, const std::vector<std::string>& 
 
 inline hdisim::RunConfig load(const std::string& toml, const std::vector<std::string>& overrides = {}) {
   auto registry = fixtures();
-  return hdisim::load_config_text(toml, "run.toml", overrides, registry);
+  return hdisim::load_config_text(hdisim::run_schema(), toml, "run.toml", overrides, registry);
 }
 
 }  // namespace config_test

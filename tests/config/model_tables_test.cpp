@@ -4,12 +4,13 @@
 #include <gtest/gtest.h>
 
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
 hdisim::RunConfig load(const std::string& toml, const std::vector<std::string>& overrides = {}) {
   auto registry = hdisim::PluginRegistry::with_defaults();
-  return hdisim::load_config_text(toml, "run.toml", overrides, registry);
+  return hdisim::load_config_text(hdisim::run_schema(), toml, "run.toml", overrides, registry);
 }
 
 std::string error_of(const std::string& toml, const std::vector<std::string>& overrides = {}) {

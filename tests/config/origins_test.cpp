@@ -6,6 +6,7 @@
 
 #include "config_test_support.hpp"
 #include "hdisim/core/text_file.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace fs = std::filesystem;
 using config_test::load;
@@ -60,7 +61,7 @@ TEST(TextFile, RefusesWhatIsNotARegularFile) {
   // The loader's message.
   hdisim::PluginRegistry registry;
   try {
-    hdisim::load_config(dir, {}, registry);
+    hdisim::load_config(hdisim::run_schema(), dir, {}, registry);
     FAIL();
   } catch (const hdisim::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),

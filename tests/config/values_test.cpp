@@ -5,13 +5,14 @@
 
 #include "config_test_support.hpp"
 #include "hdisim/config/schema.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace fs = std::filesystem;
 using config_test::load;
 
 TEST(ConfigValues, EveryFrameworkSectionHasDefaultsEvenWhenAbsent) {
   const auto c = load("");
-  for (const auto& s : hdisim::framework_sections()) {
+  for (const auto& s : hdisim::run_schema().sections) {
     const auto& params = c.section(s.name);
     const hdisim::ParamList declared = s.params();
     ASSERT_FALSE(declared.specs().empty()) << s.name;
@@ -19,8 +20,8 @@ TEST(ConfigValues, EveryFrameworkSectionHasDefaultsEvenWhenAbsent) {
     EXPECT_EQ(params.values().size(), declared.specs().size()) << s.name;
   }
   EXPECT_EQ(c.section("air").real("pressure_Pa"), 101325.0);
-  EXPECT_EQ(c.section("output").string("dir"), "");  // each command's own folder (cli/result_dir.hpp)
-  EXPECT_EQ(c.sections.size(), hdisim::framework_sections().size());
+  EXPECT_EQ(c.section("output").string("dir"), "");  // each command's own folder (results/result_dir.hpp)
+  EXPECT_EQ(c.sections.size(), hdisim::run_schema().sections.size());
   EXPECT_TRUE(c.path.empty());
 }
 
@@ -39,8 +40,8 @@ TEST(ConfigValues, UnknownSectionNameThrowsOutOfRange) {
     FAIL() << "no exception";
   } catch (const std::out_of_range& e) {
     EXPECT_EQ(std::string(e.what()),
-              "config has no section [airr]; did you mean [air]? framework sections: air, slider, disk, grid, "
-              "solver, shear, attitude, steady, dynamics, modes, output");
+              "config has no section [airr]; did you mean [air]? framework sections: air, attitude, disk, "
+              "dynamics, grid, modes, output, shear, slider, solver, steady");
   }
 }
 
@@ -67,7 +68,7 @@ TEST(ConfigValues, AbsentPluginSectionsAreOffOrTheirDefault) {
   // With the built-in folder, the default suspension (plugins/suspension/linear) is chosen.
   auto registry = config_test::fixtures();
   registry.scan(hdisim::builtin_plugin_dir());
-  c = hdisim::load_config_text("", "run.toml", {}, registry);
+  c = hdisim::load_config_text(hdisim::run_schema(), "", "run.toml", {}, registry);
   ASSERT_NE(c.plugin("suspension"), nullptr);
   EXPECT_EQ(c.plugin("suspension")->name, "linear");
   EXPECT_EQ(c.plugin("suspension")->params.real("preload_N"), 0.0147);
@@ -114,7 +115,7 @@ TEST_F(ConfigFile, SearchPathIsRelativeToTheConfigFile) {
   const fs::path rel = fs::relative(config_test::kFixturePlugins, dir_ / "cases");
   const fs::path file = write("[plugins]\nsearch_path = [\"" + rel.string() + "\"]\n\n[slip]\nmodel = \"fixture_linear\"\n");
   hdisim::PluginRegistry registry;
-  const auto c = hdisim::load_config(file, {}, registry);
+  const auto c = hdisim::load_config(hdisim::run_schema(), file, {}, registry);
   ASSERT_EQ(c.plugin_search_path.size(), 1u);
   EXPECT_TRUE(fs::equivalent(c.plugin_search_path[0], config_test::kFixturePlugins));
   EXPECT_EQ(c.plugin("slip")->name, "fixture_linear");
@@ -127,7 +128,7 @@ TEST_F(ConfigFile, SearchPathErrorsPointAtTheEntry) {
   const fs::path file = write("[plugins]\nsearch_path = [\n  \"nope\",\n]\n");
   hdisim::PluginRegistry registry;
   try {
-    hdisim::load_config(file, {}, registry);
+    hdisim::load_config(hdisim::run_schema(), file, {}, registry);
     FAIL() << "accepted";
   } catch (const hdisim::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), file.string() + ":3:3: error: [plugins] search_path: plugin folder '" +
@@ -146,7 +147,7 @@ TEST_F(ConfigFile, UnreadableFileIsAnError) {
   hdisim::PluginRegistry registry;
   const fs::path missing = dir_ / "missing.toml";
   try {
-    hdisim::load_config(missing, {}, registry);
+    hdisim::load_config(hdisim::run_schema(), missing, {}, registry);
     FAIL() << "accepted";
   } catch (const hdisim::ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), missing.string() + ": error: cannot read the config file: no such file");

@@ -11,12 +11,13 @@
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
 hdisim::SliderCase femto_in_contact() {
   static hdisim::PluginRegistry registry = hdisim::PluginRegistry::with_defaults();
-  const auto config = hdisim::load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml",
+  const auto config = hdisim::load_config(hdisim::run_schema(), std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml",
                                           {"contact.model=\"influence_coefficient\"", "contact.offset_m=3e-9",
                                            "contact.fft_planning=\"estimate\"", "attitude.fh_m=0.5e-9",
                                            "adhesion.model=none", "friction.model=none"},

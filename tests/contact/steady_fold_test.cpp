@@ -14,6 +14,7 @@
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
@@ -26,7 +27,7 @@ hdisim::SteadyResult femto_steady(std::vector<std::string> overrides) {
                                        "grid.refine_x_m=[0.72e-3, 0.81e-3, 0.81e-3, 0.835e-3, 0.835e-3, 0.85e-3]",
                                        "grid.refine_x_factor=[3.0, 8.0, 3.0]", "grid.refine_y_factor=[2.0]"});
   const auto config =
-      hdisim::load_config(std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides, registry);
+      hdisim::load_config(hdisim::run_schema(), std::filesystem::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml", overrides, registry);
   auto c = hdisim::make_case(config, registry);
   return hdisim::solve_steady(hdisim::steady_problem(c), c.attitude,
                               hdisim::SteadyOptions::from(config.section("steady")));

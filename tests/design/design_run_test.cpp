@@ -8,6 +8,7 @@
 
 #include "design_test_support.hpp"
 #include "hdisim/core/text_file.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 using namespace design_test;
 using hdisim::design::Evaluation;
@@ -61,7 +62,7 @@ TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
   EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
   // The best config runs: the same spacing from it.
   auto reg2 = registry();
-  const auto again = hdisim::load_config(dir / "out" / "best_config.toml", {}, reg2);
+  const auto again = hdisim::load_config(hdisim::run_schema(), dir / "out" / "best_config.toml", {}, reg2);
   EXPECT_DOUBLE_EQ(again.plugin("suspension")->params.real("preload_N"), best.x[0]);
 }
 

@@ -9,6 +9,7 @@
 #include "disk_profile_common/track.hpp"
 #include "disk_test_support.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
@@ -156,10 +157,10 @@ TEST(TrackFilePlugin, RelativeFileIsReadFromTheConfigFolder) {
   registry.scan(HDISIM_PLUGIN_DIR);
   const auto cwd = fs::current_path();
   fs::current_path(fs::temp_directory_path());  // not the config's folder
-  const hdisim::RunConfig c = hdisim::load_config(config, {}, registry);
+  const hdisim::RunConfig c = hdisim::load_config(hdisim::run_schema(), config, {}, registry);
   // --set resolves the same way (as --set slider.abs does).
   const auto bare = dir.write("bare.toml", "[disk_profile]\nmodel = \"track_file\"\nfile = \"elsewhere.csv\"\n");
-  const hdisim::RunConfig o = hdisim::load_config(bare, {"disk_profile.file=tracks/sine.csv"}, registry);
+  const hdisim::RunConfig o = hdisim::load_config(hdisim::run_schema(), bare, {"disk_profile.file=tracks/sine.csv"}, registry);
   fs::current_path(cwd);
   EXPECT_EQ(c.plugin("disk_profile")->params.string("file"), (dir.path / "tracks" / "sine.csv").string());
   EXPECT_EQ(o.plugin("disk_profile")->params.string("file"), (dir.path / "tracks" / "sine.csv").string());

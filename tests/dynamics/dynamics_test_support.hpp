@@ -6,7 +6,8 @@
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::test {
 
@@ -22,7 +23,7 @@ struct TestCase {
   SliderCase c;
   DynamicsOptions dynamics;
   explicit TestCase(const std::string& toml)
-      : config(load_config_text(toml, "test", {}, registry)),
+      : config(load_config_text(run_schema(), toml, "test", {}, registry)),
         c(make_case(config, registry)),
         dynamics(DynamicsOptions::from(config.section("dynamics"))) {}
 };

@@ -16,6 +16,7 @@
 #include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/signal/spectrum.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -30,7 +31,7 @@ struct SeedRun {
 SeedRun run_seed(const std::string& name, double damping_x_N_s_m) {
   PluginRegistry registry = test::builtin_registry();
   const std::string d = std::to_string(damping_x_N_s_m);
-  const RunConfig config = load_config(fs::path(HDISIM_SOURCE_DIR) / "configs/femto_mtp.toml",
+  const RunConfig config = load_config(run_schema(), fs::path(HDISIM_SOURCE_DIR) / "configs/femto_mtp.toml",
                                        {"grid.nx=65", "grid.ny=65", "dynamics.t_end_s=3e-4", "dynamics.dt_s=1e-7", "dynamics.step_error_tolerance_m=0",
                                         "dynamics.progress=false",
                                         "suspension.preload_N=0.008", "contact.model=none", "adhesion.model=none",

@@ -13,6 +13,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 const char* kRail =
@@ -29,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     hdisim::cml_slip_model(run.imodel);
     const hdisim::CmlImport imported = hdisim::cml_to_config(run, rail, "Rail.dat");
     try {
-      hdisim::load_config_text(imported.toml, "import.toml", {}, registry);
+      hdisim::load_config_text(hdisim::run_schema(), imported.toml, "import.toml", {}, registry);
     } catch (const hdisim::ConfigError& e) {
       if (std::string(e.what()).find("malformed TOML") != std::string::npos) {
         std::fprintf(stderr, "the import wrote malformed TOML: %s\n%s", e.what(), imported.toml.c_str());

@@ -7,6 +7,7 @@
 
 #include "hdisim/assembly/case_checks.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static hdisim::PluginRegistry registry = hdisim::PluginRegistry::with_defaults();
@@ -15,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // fuzzer to roam the file system with (the registry tests cover the scan).
   if (text.find("search_path") != std::string_view::npos) return -1;
   try {
-    const hdisim::RunConfig config = hdisim::load_config_text(text, "fuzz.toml", {}, registry);
+    const hdisim::RunConfig config = hdisim::load_config_text(hdisim::run_schema(), text, "fuzz.toml", {}, registry);
     hdisim::check_case_inputs(config);
   } catch (const hdisim::ConfigError&) {
   }

@@ -7,6 +7,7 @@
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/grid_builder.hpp"
 #include "hdisim/geometry/load.hpp"
+#include "hdisim/sections/run_schema.hpp"
 #include "test_util.hpp"
 
 namespace hdisim {
@@ -47,7 +48,7 @@ TEST(FemtoMtp, TrailingPadWidthsAndRegionDepths) {
 
 TEST(FemtoMtp, RunConfigLoadsAndBuildsItsGrid) {
   PluginRegistry reg = registry();
-  const RunConfig cfg = load_config(configs / "femto_mtp.toml", {}, reg);
+  const RunConfig cfg = load_config(run_schema(), configs / "femto_mtp.toml", {}, reg);
   const DiskMotion disk = disk_motion_from(cfg.section("disk"));
   EXPECT_NEAR(nominal_speed_m_s(disk), 23.98, 0.01);  // seed §4.2: 24 m/s at 10,000 rpm
   EXPECT_EQ(cfg.plugin("slip")->name, "fk_wu_bogy");
@@ -75,7 +76,7 @@ TEST(FemtoMtp, ImportedCmlConfigPassesTheChecker) {
                                       (dir / "Rail.dat").string());
   const auto config = test::write_temp("checked/cml.toml", imp.toml);
   PluginRegistry reg = registry();
-  const RunConfig cfg = load_config(config, {}, reg);
+  const RunConfig cfg = load_config(run_schema(), config, {}, reg);
   EXPECT_EQ(cfg.plugin("slip")->name, "fukui_kaneko");
   EXPECT_DOUBLE_EQ(cfg.plugin("suspension")->params.real("preload_N"), 0.0147);
   EXPECT_EQ(cfg.section("shear").string("mean_free_path"), "ambient");

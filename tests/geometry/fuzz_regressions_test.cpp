@@ -10,6 +10,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -95,7 +96,7 @@ TEST(FuzzRegressions, ImportedConfigOfALatin1CommentReadsBack) {
   EXPECT_NE(imported.toml.find("#   pad 3 ?m wider?\n"), std::string::npos) << imported.toml;
   PluginRegistry registry = PluginRegistry::with_defaults();
   try {
-    load_config_text(imported.toml, "import.toml", {}, registry);
+    load_config_text(run_schema(), imported.toml, "import.toml", {}, registry);
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()).find("malformed TOML"), std::string::npos) << e.what();
   }

@@ -16,6 +16,7 @@
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/modes/modes_run.hpp"
 #include "hdisim/signal/damped_modes.hpp"
+#include "hdisim/sections/run_schema.hpp"
 #include "../dynamics/dynamics_test_support.hpp"
 
 namespace hdisim {
@@ -29,7 +30,7 @@ struct Analysis {
   SliderCase c;
   ModesRun r;
   explicit Analysis(const std::string& toml)
-      : config(load_config_text(toml, "test", {}, registry)), c(make_case(config, registry)), r(run_modes(c, config)) {}
+      : config(load_config_text(run_schema(), toml, "test", {}, registry)), c(make_case(config, registry)), r(run_modes(c, config)) {}
   const Mode* find(const std::string& name) const {
     for (const Mode& m : r.analysis.modes)
       if (m.name == name) return &m;
@@ -139,7 +140,7 @@ TEST(Modes, AgreeWithTheFreeResponseOfARun) {
   EXPECT_GT(p2->shares[0].growth_rate_1_s / p2->growth_rate_1_s, 0.9);  // film pressure drives it
 
   PluginRegistry registry = builtin_registry();
-  const RunConfig config = load_config_text(
+  const RunConfig config = load_config_text(run_schema(),
       mtp("[dynamics]\ndt_s = 1e-8\nt_end_s = 4e-5\nspectral_radius = 1.0\nstart_in_plane = \"static\"\n"
           "start_fh_offset_m = 2e-11\nstart_pitch_offset_rad = 2e-8\nstart_roll_offset_rad = 2e-8\n"
           "force_tolerance = 1e-7\nfilm_tolerance = 1e-9\nprogress = false\ncheckpoint_every_s = 0\n"),
@@ -217,7 +218,7 @@ struct PlaneModes {
   SliderCase c;
   ModesRun r;
   explicit PlaneModes(const std::string& toml)
-      : config(load_config_text(toml, "test", {}, registry)),
+      : config(load_config_text(run_schema(), toml, "test", {}, registry)),
         c(make_case(config, registry, CaseUse::dynamic)),
         r(run_modes(c, config)) {}
   const Mode& mode(const std::string& name) const {
@@ -257,7 +258,7 @@ TEST(Modes, TheSameCaseGivesTheSameModes) {
   const std::string path = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
   std::vector<ModesRun> runs;
   for (const char* threads : {"solver.threads=2", "solver.threads=2", "solver.threads=1"}) {
-    const RunConfig config = load_config(path, {"grid.nx=129", "grid.ny=129", threads, "output.plots=false"}, registry);
+    const RunConfig config = load_config(run_schema(), path, {"grid.nx=129", "grid.ny=129", threads, "output.plots=false"}, registry);
     SliderCase c = make_case(config, registry, CaseUse::dynamic);
     runs.push_back(run_modes(c, config));
   }

@@ -12,6 +12,7 @@
 #include "hdisim/config/loader.hpp"
 #include "hdisim/friction_law.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,7 +24,7 @@ TEST(SdkTemplate, FrictionTractionThroughConfigSearchPath) {
                            "[friction]\nmodel = \"stribeck\"\nstatic_coefficient = 0.5\n"
                            "kinetic_coefficient = 0.3\nstribeck_speed_m_s = 10.0\n";
   hdisim::PluginRegistry registry = hdisim::PluginRegistry::with_defaults();
-  const hdisim::RunConfig run = hdisim::load_config(config, {}, registry);
+  const hdisim::RunConfig run = hdisim::load_config(hdisim::run_schema(), config, {}, registry);
   const hdisim::PluginChoice* choice = run.plugin("friction");
   ASSERT_NE(choice, nullptr);
   EXPECT_EQ(choice->name, "stribeck");

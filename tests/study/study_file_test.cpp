@@ -11,6 +11,7 @@
 
 #include "hdisim/config/reference.hpp"
 #include "hdisim/study/study.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace {
 
@@ -270,7 +271,7 @@ TEST(StudyFile, OverrideOriginsReachTheConfigError) {
   hdisim::PluginRegistry registry;
   registry.scan(HDISIM_PLUGIN_DIR);
   try {
-    hdisim::load_config(kBase, {"grid.nx=97", "grid.ny=2"}, registry, {{}, {"study.toml", 12, 5}});
+    hdisim::load_config(hdisim::run_schema(), kBase, {"grid.nx=97", "grid.ny=2"}, registry, {{}, {"study.toml", 12, 5}});
     ADD_FAILURE() << "accepted grid.ny=2";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "study.toml:12:5: error: [grid] ny: expected a value >= 5, got 2");
@@ -281,7 +282,7 @@ TEST(StudyFile, OverrideOriginsReachTheConfigError) {
   }
   // Without an origin an override is still named by its --set.
   try {
-    hdisim::load_config(kBase, {"grid.nx=2"}, registry, {{}});
+    hdisim::load_config(hdisim::run_schema(), kBase, {"grid.nx=2"}, registry, {{}});
     ADD_FAILURE() << "accepted grid.nx=2";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "--set grid.nx=2: error: [grid] nx: expected a value >= 5, got 2");

@@ -20,6 +20,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -102,7 +103,7 @@ Flight fly(const Flying& setup) {
   reg.scan(HDISIM_PLUGIN_DIR);
   const auto rail = test::cml_sample() / "Rail.dat";
   const CmlImport imp = cml_to_config(read_cml_run(test::cml_sample() / "Run.dat"), read_cml_rail(rail), rail.string());
-  const RunConfig cfg = load_config_text(imp.toml, "cml_sample.toml", setup.overrides, reg);
+  const RunConfig cfg = load_config_text(run_schema(), imp.toml, "cml_sample.toml", setup.overrides, reg);
   SliderCase c = make_case(cfg, reg);
   if (setup.cml_grid || setup.bisect > 0) {
     ReynoldsOptions o = ReynoldsOptions::from(cfg.section("solver"));

@@ -14,6 +14,7 @@
 #include "hdisim/cml/cml_import.hpp"
 #include "hdisim/geometry/cml_run.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 namespace {
@@ -23,7 +24,7 @@ SteadyResult fly(const CmlRun& run, PluginRegistry& reg, std::vector<std::string
   const auto rail = test::cml_sample() / "Rail.dat";
   const CmlImport imp = cml_to_config(run, read_cml_rail(rail), rail.string());
   overrides.insert(overrides.begin(), {"grid.nx=129", "grid.ny=129"});
-  const RunConfig cfg = load_config_text(imp.toml, "cml_sample.toml", overrides, reg);
+  const RunConfig cfg = load_config_text(run_schema(), imp.toml, "cml_sample.toml", overrides, reg);
   SliderCase c = make_case(cfg, reg);
   const SteadyResult r = solve_steady(steady_problem(c), c.attitude, SteadyOptions::from(cfg.section("steady")));
   if (surface && r.converged) *surface = r.loads.surface;

@@ -13,7 +13,7 @@
 #include "hdisim/core/air.hpp"
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/disk_velocity.hpp"
-#include "hdisim/core/modes_options.hpp"
+#include "hdisim/core/dofs.hpp"
 #include "hdisim/core/slider.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/geometry/grid_builder.hpp"

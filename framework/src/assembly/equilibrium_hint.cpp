@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/config/schema.hpp"
+#include "hdisim/core/air.hpp"
+#include "hdisim/core/disk_velocity.hpp"
 
 namespace hdisim {
 
@@ -46,8 +47,8 @@ void add_written(const RunConfig& config, const std::string& section, const Para
 std::string equilibrium_hint(const RunConfig& config, const PluginRegistry& registry, const Attitude& at,
                              const std::array<double, 3>& scaled_errors, const SteadyOptions& options) {
   std::vector<Candidate> candidates;
-  for (const char* name : {"disk", "air"}) {
-    const ParamList declared = find_framework_section(name)->params();
+  for (const auto& [name, declared] : {std::pair<const char*, ParamList>{"disk", disk_params()},
+                                       std::pair<const char*, ParamList>{"air", AirProperties::params()}}) {
     std::vector<std::string> keys;
     for (const auto& spec : declared.specs()) keys.push_back(spec.name);
     add_written(config, name, declared, config.section(name), keys, candidates);

@@ -4,7 +4,6 @@
 #include "hdisim/assembly/model_range.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/loader.hpp"
-#include "hdisim/core/dynamics_options.hpp"
 #include "hdisim/core/number_text.hpp"
 
 namespace hdisim {

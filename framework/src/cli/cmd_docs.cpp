@@ -3,6 +3,7 @@
 #include "hdisim/cli/cli.hpp"
 #include "hdisim/cli/command.hpp"
 #include "hdisim/config/reference.hpp"
+#include "hdisim/sections/run_schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
 
 namespace hdisim::cli {
@@ -24,7 +25,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
     throw UsageError("hdisim docs: unknown topic '" + topic + "'" + did_you_mean_then(topic, {"config"}, "topics: config"));
   PluginRegistry registry;
   if (std::filesystem::is_directory(builtin_plugin_dir())) registry.scan(builtin_plugin_dir());
-  out << configuration_reference(registry);
+  out << configuration_reference(run_schema(), registry);
   return kExitOk;
 }
 

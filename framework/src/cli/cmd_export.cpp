@@ -8,6 +8,7 @@
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/cli/run_options.hpp"
 #include "hdisim/config/loader.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::cli {
 namespace {
@@ -36,7 +37,7 @@ int run(const ParsedArgs& args, std::ostream& out) {
   if (args.positional(0) != "cml")
     throw UsageError("unknown export format '" + args.positional(0) + "' (known: cml)");
   PluginRegistry registry = make_registry(args);
-  const RunConfig config = load_config(args.positional(1), args.values("set"), registry);
+  const RunConfig config = load_config(run_schema(), args.positional(1), args.values("set"), registry);
   const std::filesystem::path dir = args.value("output") ? std::filesystem::path(*args.value("output"))
                                                           : output_dir(config, "export");
   const CmlExportFiles e = export_cml_files(config, registry, dir, args.flag("force"));

@@ -5,6 +5,7 @@
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/config/loader.hpp"
 #include "hdisim/text.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::cli {
 
@@ -41,7 +42,7 @@ RunConfig load_run_config(const ParsedArgs& args, PluginRegistry& registry, cons
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const auto dir = args.value("output");
   if (dir) overrides.push_back("output.dir=" + text::toml_quoted(*dir));  // -o takes any path verbatim
-  RunConfig config = load_config(args.positional(0), overrides, registry);
+  RunConfig config = load_config(run_schema(), args.positional(0), overrides, registry);
   if (dir) config.origins["output.dir"] = {"-o " + *dir, 0, 0};
   for (const auto& w : config.warnings) std::cerr << w << "\n";
   return config;

@@ -21,6 +21,7 @@
 #include "hdisim/reynolds/shear_options.hpp"
 #include "hdisim/slip_model.hpp"
 #include "hdisim/suspension_model.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 
@@ -94,7 +95,7 @@ void check_import(const CmlImport& imported, const std::string& config_name, con
     }
   RunConfig cfg;
   try {
-    cfg = load_config_text(imported.toml_without(missing), config_name, {}, registry);
+    cfg = load_config_text(run_schema(), imported.toml_without(missing), config_name, {}, registry);
   } catch (const ConfigError& e) {
     refuse_imported(imported, e.key(), after_error(e.what()));
   }

@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Loader {
+  const ConfigSchema& schema;
   const Diagnostics& diag;
   const toml::table& root;
   fs::path base_dir;  // relative paths in the config are read from here
@@ -29,9 +30,9 @@ struct Loader {
   RunConfig out;
 
   void check_known_table(const std::string& name, const toml::node& node) {
-    const bool known = find_framework_section(name) || find_plugin_section(name) || name == kPluginsSection;
+    const bool known = schema.find(name) || find_plugin_section(name) || name == kPluginsSection;
     if (!known) {
-      const auto valid = section_names();
+      const auto valid = schema.section_names();
       diag.fail(name, key_region(root, name),
                 "unknown section [" + name + "]" +
                     did_you_mean_then(name, valid, "valid sections: " + join(valid), "[", "]"));
@@ -240,14 +241,14 @@ struct Loader {
       check_known_table(name, *node);
       load_section(name);
     }
-    for (const auto& s : framework_sections()) load_section(s.name);
+    for (const auto& s : schema.sections) load_section(s.name);
     for (const auto& s : plugin_sections()) load_section(s.kind);
     return std::move(out);
   }
 
   void load_section(const std::string& name) {
     if (!done.insert(name).second) return;
-    if (auto f = find_framework_section(name)) load_framework_section(*f);
+    if (auto f = schema.find(name)) load_framework_section(*f);
     else if (auto p = find_plugin_section(name)) load_plugin_section(*p);
   }
 
@@ -263,7 +264,7 @@ std::map<std::string, std::string> file_models(const toml::table& root) {
   return named;
 }
 
-RunConfig load(std::string_view text, const std::string& source_name, const fs::path& file,
+RunConfig load(const ConfigSchema& schema, std::string_view text, const std::string& source_name, const fs::path& file,
                const std::vector<std::string>& overrides, PluginRegistry& registry,
                const std::vector<OverrideOrigin>& origins) {
   toml::table root = parse_toml(text, source_name);
@@ -271,7 +272,7 @@ RunConfig load(std::string_view text, const std::string& source_name, const fs::
   const auto named = file_models(root);
   apply_overrides(root, overrides, diag, origins);
   const fs::path base = file.empty() ? fs::current_path() : fs::absolute(file).parent_path();
-  Loader loader{diag, root, base, registry, named, {}, {}};
+  Loader loader{schema, diag, root, base, registry, named, {}, {}};
   RunConfig config = loader.run();
   config.path = file;
   config.source = source_name;
@@ -285,17 +286,17 @@ void fail_at(const RunConfig& config, const std::string& dotted, const std::stri
   throw ConfigError(o.text + ": error: " + message, config.source, o.line, o.column, dotted);
 }
 
-RunConfig load_config(const fs::path& file, const std::vector<std::string>& overrides, PluginRegistry& registry,
-                      const std::vector<OverrideOrigin>& origins) {
+RunConfig load_config(const ConfigSchema& schema, const fs::path& file, const std::vector<std::string>& overrides,
+                      PluginRegistry& registry, const std::vector<OverrideOrigin>& origins) {
   const TextFile text = read_text_file(file);
   if (!text.ok())
     throw ConfigError(file.string() + ": error: cannot read the config file: " + text.error, file.string(), 0, 0, "");
-  return load(text.text, file.string(), file, overrides, registry, origins);
+  return load(schema, text.text, file.string(), file, overrides, registry, origins);
 }
 
-RunConfig load_config_text(std::string_view toml, const std::string& source_name,
+RunConfig load_config_text(const ConfigSchema& schema, std::string_view toml, const std::string& source_name,
                            const std::vector<std::string>& overrides, PluginRegistry& registry) {
-  return load(toml, source_name, {}, overrides, registry, {});
+  return load(schema, toml, source_name, {}, overrides, registry, {});
 }
 
 std::optional<std::string> unchecked_string(const fs::path& file, const std::vector<std::string>& overrides,

@@ -141,10 +141,10 @@ std::string param_summary(const ParamSpec& s) {
   return out + ": " + s.doc;
 }
 
-std::string configuration_reference(const PluginRegistry& registry) {
+std::string configuration_reference(const ConfigSchema& schema, const PluginRegistry& registry) {
   std::ostringstream os;
   os << kIntro;
-  for (const auto& s : framework_sections()) {
+  for (const auto& s : schema.sections) {
     os << "### [" << s.name << "]\n\n" << s.doc << "\n\n";
     table(os, s.params());
   }

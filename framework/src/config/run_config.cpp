@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
 
 namespace hdisim {
@@ -11,7 +10,7 @@ const Params& RunConfig::section(const std::string& name) const {
   auto it = sections.find(name);
   if (it != sections.end()) return it->second;
   std::vector<std::string> known;
-  for (const auto& s : framework_sections()) known.push_back(s.name);
+  for (const auto& s : sections) known.push_back(s.first);
   throw std::out_of_range("config has no section [" + name + "]" + did_you_mean_then(name, known, "framework sections: " + join(known), "[", "]"));
 }
 

@@ -4,17 +4,25 @@
 
 namespace hdisim {
 
-ParamList disk_params() {
-  ParamList p;
-  p.real("rpm", 10000.0, "rev/min", "Disk rotation speed.").positive();
-  p.real("radius_m", 22.9e-3, "m", "Radius of the slider centre.").positive();
-  p.real("skew_deg", 0.0, "deg", "Skew angle (IDEMA: positive sends the air toward -y).").range(-45, 45);
-  return p;
+const ParamTable<DiskMotion>& disk_table() {
+  static const ParamTable<DiskMotion> table = [] {
+    DiskMotion defaults;
+    defaults.radius_m = 22.9e-3;
+    defaults.rpm = 10000.0;
+    ParamTable<DiskMotion> t(defaults);
+    t.real("rpm", &DiskMotion::rpm, "rev/min", "Disk rotation speed.").positive();
+    t.real("radius_m", &DiskMotion::radius_m, "m", "Radius of the slider centre.").positive();
+    t.real_scaled("skew_deg", &DiskMotion::skew_rad, M_PI / 180.0, "deg",
+                  "Skew angle (IDEMA: positive sends the air toward -y).")
+        .range(-45, 45);
+    return t;
+  }();
+  return table;
 }
 
-DiskMotion disk_motion_from(const Params& p) {
-  return {p.real("radius_m"), p.real("rpm"), p.real("skew_deg") * M_PI / 180.0};
-}
+ParamList disk_params() { return disk_table().list(); }
+
+DiskMotion disk_motion_from(const Params& p) { return disk_table().read(p); }
 
 double nominal_speed_m_s(const DiskMotion& m) { return 2.0 * M_PI * m.radius_m * m.rpm / 60.0; }
 

@@ -16,6 +16,7 @@
 #include "hdisim/config/schema.hpp"
 #include "hdisim/design/design.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::design {
 
@@ -364,7 +365,7 @@ RunConfig load_at(const Design& d, PluginRegistry& registry, const std::vector<d
         sets.push_back(t.key + "=" + toml_number(t.scale * x[i] + t.offset));
         origins.push_back({t.at.file, t.at.line, t.at.column});
       }
-  return load_config(d.config, sets, registry, origins);
+  return load_config(run_schema(), d.config, sets, registry, origins);
 }
 
 std::optional<double> config_value(const RunConfig& c, const std::string& key) {
@@ -436,7 +437,7 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
 
   // The base config with [set] alone: the ABS file, the variables' base values.
   Design& d = r.out;
-  const RunConfig plain = load_config(d.config, d.fixed, registry, d.fixed_at);
+  const RunConfig plain = load_config(run_schema(), d.config, d.fixed, registry, d.fixed_at);
   const std::string abs = plain.section("slider").string("abs");
   if (!abs.empty()) d.abs_file = plain.resolve(abs);
   d.plots = plain.section("output").boolean("plots");

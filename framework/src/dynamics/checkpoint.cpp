@@ -9,7 +9,10 @@ namespace hdisim {
 
 namespace {
 
-constexpr std::int64_t kFormatVersion = 3;  // 2: state/iteration_stiffness, the predictor; 3: state/force (generalized-alpha), film/previous_ph_Pa_m (BDF2)
+// 2: state/iteration_stiffness, the predictor; 3: state/force (generalized-alpha),
+// film/previous_ph_Pa_m (BDF2); 4: the [dynamics] settings in settings/dynamics.
+constexpr std::int64_t kFormatVersion = 4;
+constexpr const char* kSettings = "settings/dynamics";
 
 std::vector<double> vec(const Vec6& v) { return {v.begin(), v.end()}; }
 
@@ -27,15 +30,27 @@ Attitude attitude(const std::vector<double>& v, const std::filesystem::path& fil
   return {v[0], v[1], v[2]};
 }
 
+// Every [dynamics] key as an attribute, from its declaration (DynamicsOptions::table()).
+void write_settings(io::Hdf5Writer& w, const DynamicsOptions& o) {
+  w.group(kSettings);
+  for (const auto& [key, value] : DynamicsOptions::table().values(o)) {
+    if (const auto* d = std::get_if<double>(&value)) w.attribute(kSettings, key, *d);
+    else if (const auto* i = std::get_if<std::int64_t>(&value)) w.attribute(kSettings, key, *i);
+    else if (const auto* b = std::get_if<bool>(&value)) w.attribute(kSettings, key, std::int64_t(*b));
+    else if (const auto* t = std::get_if<std::string>(&value)) w.attribute(kSettings, key, *t);
+  }
+}
+
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, const SliderCase& c, double dt_s) {
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, const SliderCase& c,
+                      const DynamicsOptions& o) {
   const StepperState& s = cp.state;
   io::Hdf5Writer w(file);
   w.attribute("/", "format_version", kFormatVersion);
   w.attribute("/", "nx", std::int64_t(c.grid().nx()));
   w.attribute("/", "ny", std::int64_t(c.grid().ny()));
-  w.attribute("/", "dt_s", dt_s);
+  write_settings(w, o);
   w.attribute("/", "t_s", s.t_s);
   w.attribute("/", "step", std::int64_t(s.step));
   w.attribute("/", "history_rows", std::int64_t(cp.rows));
@@ -74,7 +89,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
   w.commit();
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& c, double dt_s) {
+Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& c, const DynamicsOptions& o) {
+  const double dt_s = o.dt_s;
   if (!std::filesystem::exists(file))
     throw std::runtime_error(file.string() + ": error: no checkpoint to resume from (run without --resume first)");
   io::Hdf5Reader r(file);
@@ -90,7 +106,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& 
   if (r.read("grid/x_m") != c.grid().x_m || r.read("grid/y_m") != c.grid().y_m)
     throw std::runtime_error(file.string() + ": error: the checkpoint's grid differs from the config's "
                              "(another slider, [grid] or geometry); resume with the config of the run");
-  const double cp_dt = r.real_attribute("/", "dt_s");
+  const double cp_dt = r.real_attribute(kSettings, "dt_s");
   if (cp_dt != dt_s) {
     char buf[200];
     std::snprintf(buf, sizeof buf, ": error: the checkpoint was written with [dynamics] dt_s = %.6g s, the config "

@@ -75,7 +75,7 @@ class DynamicRunner {
 
   // The state, film, contact and history of the checkpoint.
   void resume(StepperState& state) {
-    Checkpoint restored = read_checkpoint(checkpoint_file_, c_, o_.dt_s);
+    Checkpoint restored = read_checkpoint(checkpoint_file_, c_, o_);
     out_.reference = restored.reference;
     state = restored.state;
     out_.initial_attitude = restored.initial_attitude;
@@ -165,7 +165,7 @@ class DynamicRunner {
     cp.film = forces_->film_state();
     if (c_.contact) cp.contact_state = c_.contact.object->state();
     try {
-      write_checkpoint(checkpoint_file_, cp, c_, o_.dt_s);
+      write_checkpoint(checkpoint_file_, cp, c_, o_);
     } catch (const std::exception& e) {
       throw write_failed(e);
     }

@@ -3,6 +3,7 @@
 #include "hdisim/config/loader.hpp"
 #include "hdisim/config/reference.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim {
 
@@ -48,7 +49,7 @@ RunConfig plugin_config(const std::string& kind, const std::string& model, const
   }
   std::vector<std::string> overrides;
   for (const auto& s : sets) overrides.push_back(s.find('.') < s.find('=') ? s : kind + "." + s);
-  return load_config_text("[" + kind + "]\nmodel = \"" + model + "\"\n", "inspect", overrides, registry);
+  return load_config_text(run_schema(), "[" + kind + "]\nmodel = \"" + model + "\"\n", "inspect", overrides, registry);
 }
 
 }  // namespace hdisim

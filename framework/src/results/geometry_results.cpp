@@ -11,6 +11,7 @@
 #include "hdisim/geometry/load.hpp"
 #include "hdisim/io/field_csv.hpp"
 #include "hdisim/io/plot.hpp"
+#include "hdisim/io/output_spec.hpp"
 
 namespace hdisim {
 

@@ -17,6 +17,7 @@
 #include "hdisim/core/usage_error.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "hdisim/io/output_spec.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 
 namespace hdisim {

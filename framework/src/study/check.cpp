@@ -1,5 +1,6 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/study/study.hpp"
+#include "hdisim/sections/run_schema.hpp"
 
 namespace hdisim::study {
 
@@ -31,7 +32,7 @@ void check_cases(const Study& study, PluginRegistry& registry) {
       origins.push_back(study.threads_at);
     }
     try {
-      const RunConfig config = load_config(study.base, overrides, registry, origins);
+      const RunConfig config = load_config(run_schema(), study.base, overrides, registry, origins);
       // What the command builds before it solves: plugins (their own cross-checks),
       // the ABS file, the grid. A case with a missing ABS file fails here, not later.
       check_case(config, registry);

@@ -12,6 +12,7 @@
 #include "../config/section_validator.hpp"
 #include "../config/toml_values.hpp"
 #include "hdisim/config/schema.hpp"
+#include "hdisim/sections/run_schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/study/result_schema.hpp"
 #include "hdisim/study/study.hpp"
@@ -161,7 +162,7 @@ struct Reader {
 
   // solver.threads once the solver declares it: harmless where it does not (yet).
   static std::string auto_threads_key() {
-    const FrameworkSection* s = find_framework_section("solver");
+    const FrameworkSection* s = run_schema().find("solver");
     return s && s->params().find("threads") ? "solver.threads" : "";
   }
 

@@ -38,10 +38,21 @@ class ParamTable {
  public:
   using Builder = ParamList::Builder;
 
+  // The defaults are those of `defaults`: T's initializers unless given (a struct
+  // shared with plugins, whose own initializers are zeros).
+  explicit ParamTable(T defaults = T{}) : defaults_(std::move(defaults)) {}
+
   Builder real(const std::string& key, double T::*member, std::string unit, std::string doc) {
     bind(key, [member](const Params& p, const std::string& k, T& t) { t.*member = p.real(k); },
          [member](const T& t) { return ParamValue(t.*member); });
     return list_.real(key, defaults_.*member, std::move(unit), std::move(doc));
+  }
+  // A key in other units than its member: the member holds the value times `factor`
+  // (skew_deg read into a member in radians, factor pi/180).
+  Builder real_scaled(const std::string& key, double T::*member, double factor, std::string unit, std::string doc) {
+    bind(key, [member, factor](const Params& p, const std::string& k, T& t) { t.*member = p.real(k) * factor; },
+         [member, factor](const T& t) { return ParamValue(t.*member / factor); });
+    return list_.real(key, defaults_.*member / factor, std::move(unit), std::move(doc));
   }
   template <class I, std::enable_if_t<std::is_integral_v<I> && !std::is_same_v<I, bool>, int> = 0>
   Builder integer(const std::string& key, I T::*member, std::string doc) {
@@ -112,9 +123,9 @@ class ParamTable {
     fields_.push_back({key, std::move(read), std::move(write)});
   }
 
+  T defaults_;
   ParamList list_;
   std::vector<Field> fields_;
-  T defaults_{};
 };
 
 }  // namespace hdisim

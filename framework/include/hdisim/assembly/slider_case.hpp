@@ -13,6 +13,7 @@
 #include "hdisim/core/attitude.hpp"
 #include "hdisim/core/slider.hpp"
 #include "hdisim/geometry/recess_map.hpp"
+#include "hdisim/io/output_spec.hpp"
 #include "hdisim/loads/surface_forces.hpp"
 #include "hdisim/plugin/registry.hpp"
 #include "hdisim/plugin_kinds.hpp"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hdisim/config/run_config.hpp"
+#include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/registry.hpp"
 
 namespace hdisim {
@@ -43,13 +44,15 @@ struct OverrideOrigin {
   int line = 0, column = 0;
 };
 
-// `overrides` are "section.key=value" strings (the CLI's --set), value in TOML syntax
+// `schema` lists the framework sections (run_schema() in sections/run_schema.hpp for a
+// run config). `overrides` are "section.key=value" strings (the CLI's --set), value in TOML syntax
 // (numbers, true/false, "strings" or bare words, [arrays]). Plugins named by the
 // config's [plugins] search_path are added to `registry` before validation.
 // `origins`, when given, has one entry per override (an empty `file`: a --set).
-RunConfig load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides,
-                      PluginRegistry& registry, const std::vector<OverrideOrigin>& origins = {});
-RunConfig load_config_text(std::string_view toml, const std::string& source_name,
+RunConfig load_config(const ConfigSchema& schema, const std::filesystem::path& file,
+                      const std::vector<std::string>& overrides, PluginRegistry& registry,
+                      const std::vector<OverrideOrigin>& origins = {});
+RunConfig load_config_text(const ConfigSchema& schema, std::string_view toml, const std::string& source_name,
                            const std::vector<std::string>& overrides, PluginRegistry& registry);
 
 // The string at `dotted` ("output.dir") of the file with the overrides applied (those

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "hdisim/config/schema.hpp"
 #include "hdisim/params.hpp"
 #include "hdisim/plugin/registry.hpp"
 
@@ -18,6 +19,6 @@ std::string param_summary(const ParamSpec& spec);
 // The Markdown configuration reference: every framework section from the schema and
 // every plugin section with the plugins loaded in `registry` and their parameters.
 // docs/configuration.md is this text for the built-in plugins (`hdisim docs config`).
-std::string configuration_reference(const PluginRegistry& registry);
+std::string configuration_reference(const ConfigSchema& schema, const PluginRegistry& registry);
 
 }  // namespace hdisim

@@ -1,11 +1,12 @@
-// The one list of what a run config may contain. The loader validates against it,
-// `hdisim docs config` (docs/configuration.md) is generated from it, so adding a
-// section here is all it takes for both.
+// What a run config may contain. The loader validates against it and `hdisim docs
+// config` (docs/configuration.md) is generated from it.
 //
 // Framework section: a table whose keys are declared by a ParamList, e.g.
 //   {"air", "Ambient air ...", &AirProperties::params}
-// Every framework section is present in a RunConfig, defaults filled, even when the
-// file omits it.
+// Each system declares its own section; the list of them is a ConfigSchema, handed to
+// the loader by the layer above them all (sections/run_schema.hpp), so that config
+// links none of the systems it validates for. Every framework section is present in a
+// RunConfig, defaults filled, even when the file omits it.
 //
 // Plugin section: a table naming a plugin of one kind with `model = "name"`. The
 // parameters of any model of the kind go in a sub-table named after it
@@ -39,9 +40,17 @@ struct PluginSection {
   std::string doc;
 };
 
-const std::vector<FrameworkSection>& framework_sections();
+struct ConfigSchema {
+  std::vector<FrameworkSection> sections;
+
+  const FrameworkSection* find(const std::string& name) const;  // null: no such section
+  // Every top-level name a config may use, plugin sections and [plugins] included,
+  // sorted (for "valid sections: ...").
+  std::vector<std::string> section_names() const;
+};
+
+// The plugin sections come from the plugin kinds (plugin/kinds.hpp), which config links.
 const std::vector<PluginSection>& plugin_sections();
-const FrameworkSection* find_framework_section(const std::string& name);
 const PluginSection* find_plugin_section(const std::string& name);
 
 // [plugins] search_path = ["dir", ...]: folders of extra plugin libraries, relative to
@@ -51,9 +60,6 @@ inline constexpr const char* kSearchPathKey = "search_path";
 // The key naming the plugin of a plugin section, and the word that turns it off.
 inline constexpr const char* kModelKey = "model";
 inline constexpr const char* kModelNone = "none";
-
-// Every top-level name a config may use, sorted (for "valid sections: ...").
-std::vector<std::string> section_names();
 
 // A config key as `--set` and study files write it: SECTION.KEY, or KIND.MODEL.KEY for
 // a parameter in a plugin section's sub-table of one model (`slip.fk_wu_bogy.cutoff_m`).

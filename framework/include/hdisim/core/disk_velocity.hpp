@@ -6,6 +6,7 @@
 
 #include "hdisim/core/grid.hpp"
 #include "hdisim/disk_profile.hpp"
+#include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
 namespace hdisim {
@@ -14,7 +15,10 @@ struct Velocity2 {
   double u_m_s = 0, v_m_s = 0;
 };
 
-ParamList disk_params();           // the [disk] section: rpm, radius_m, skew_deg
+// The [disk] section (rpm, radius_m, skew_deg), one declaration per key (ParamTable;
+// DiskMotion is the SDK's, so the defaults are given here).
+const ParamTable<DiskMotion>& disk_table();
+ParamList disk_params();
 DiskMotion disk_motion_from(const Params& p);
 
 // Nominal speed U = 2 pi R rpm / 60.

@@ -38,14 +38,4 @@ struct SliderSpec {
   static SliderSpec from(const Params& p);
 };
 
-struct OutputSpec {
-  std::string dir;  // empty: the command's default folder (cli/result_dir.hpp, output_dir)
-  bool plots = true;
-
-  // [output]: one declaration per key (ParamTable; defaults are the initializers above).
-  static const ParamTable<OutputSpec>& table();
-  static ParamList params();  // the [output] section
-  static OutputSpec from(const Params& p);
-};
-
 }  // namespace hdisim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hdisim/assembly/slider_case.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/time_stepper.hpp"
 
 namespace hdisim {
@@ -23,11 +24,12 @@ struct Checkpoint {
 };
 
 // Replaces the file atomically (a kill during the write leaves the previous one).
+// The run's [dynamics] settings go with it (settings/dynamics), from their declarations.
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, const SliderCase& c,
-                      double dt_s);
+                      const DynamicsOptions& o);
 // Throws std::runtime_error naming the file when it is missing, unreadable, or was
-// written for another grid or time step than the case's.
-Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& c, double dt_s);
+// written for another grid or time step (dt_s) than the case's.
+Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& c, const DynamicsOptions& o);
 
 // OUTPUT/snapshots/snapshot_<step>.h5: t_s, x_m, y_m and the pressure and spacing
 // fields (ny x nx, row-major) of the accepted film.

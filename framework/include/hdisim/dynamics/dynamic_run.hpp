@@ -10,7 +10,7 @@
 #include <string>
 
 #include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/time_stepper.hpp"
 #include "hdisim/dynamics/validity.hpp"
 #include "hdisim/steady/steady_solver.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/rigid_body.hpp"
 
 namespace hdisim {

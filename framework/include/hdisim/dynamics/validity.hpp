@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "hdisim/assembly/model_range.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/slider_forces.hpp"
 
 namespace hdisim {

@@ -18,7 +18,7 @@
 #include <Eigen/Dense>
 
 #include "hdisim/assembly/slider_case.hpp"
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 #include "hdisim/dynamics/rigid_body.hpp"
 #include "hdisim/reynolds/film_response.hpp"
 

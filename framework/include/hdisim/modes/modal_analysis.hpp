@@ -14,7 +14,7 @@
 
 #include <Eigen/Dense>
 
-#include "hdisim/core/modes_options.hpp"
+#include "hdisim/modes/modes_options.hpp"
 #include "hdisim/modes/linear_model.hpp"
 
 namespace hdisim {

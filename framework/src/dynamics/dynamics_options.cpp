@@ -1,4 +1,4 @@
-#include "hdisim/core/dynamics_options.hpp"
+#include "hdisim/dynamics/dynamics_options.hpp"
 
 #include <cstdio>
 #include <stdexcept>

@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 
+#include "hdisim/core/dofs.hpp"
 #include "hdisim/param_table.hpp"
 #include "hdisim/params.hpp"
 
@@ -25,11 +26,5 @@ struct ModesOptions {
   // Throws std::invalid_argument "[modes] <key>: ..." for a bad band or DOF list.
   static ModesOptions from(const Params& p);
 };
-
-// "z,pitch,roll" -> mask; throws std::invalid_argument naming the unknown entry.
-std::array<bool, 6> parse_dofs(const std::string& text);
-// The mask as the config writes it: "z,pitch,roll" (kDofNames' order).
-std::string dofs_text(const std::array<bool, 6>& dofs);
-extern const std::array<const char*, 6> kDofNames;  // z, pitch, roll, x, y, yaw
 
 }  // namespace hdisim
