@@ -8,7 +8,8 @@ In the Markdown, a fenced block right after `<!-- runnable -->` is run: ```sh (b
 -e -u -o pipefail) or ```python (Debian's /usr/bin/python3, which has matplotlib and
 h5py). The snippets of one document run in order in one fresh folder holding `configs`,
 `tools`, `tests`, `docs` (the source tree's) and `build/bin` (this build), with `hdisim`
-on PATH, so a snippet uses the files the ones before it wrote. Each must exit 0.
+on PATH and, when this build has the Python module, `build/python` on PYTHONPATH, so a
+snippet uses the files the ones before it wrote. Each must exit 0.
 
 A fenced block right after `<!-- output -->` is what the runnable snippet before it
 prints (stdout and stderr): its lines must appear in that order among the printed
@@ -128,6 +129,11 @@ def main():
     os.makedirs(os.path.join(work, "build"))
     os.symlink(bin_dir, os.path.join(work, "build", "bin"))
     env = dict(os.environ, PATH=bin_dir + os.pathsep + os.environ.get("PATH", ""), HDISIM_PLUGIN_PATH="")
+    # This build's Python module (build/python), as docs/python.md's PYTHONPATH names it.
+    python_dir = os.path.join(os.path.dirname(os.path.abspath(bin_dir)), "python")
+    if os.path.isdir(python_dir):
+        os.symlink(python_dir, os.path.join(work, "build", "python"))
+        env["PYTHONPATH"] = os.path.join(work, "build", "python")
     ran, printed, last = 0, None, None
     for kind, language, line, text in blocks(doc):
         where = f"{doc}:{line}"

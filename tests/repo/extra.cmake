@@ -5,6 +5,10 @@ add_test(NAME DocSnippets.Harness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_
 file(GLOB_RECURSE hdisim_docs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/*.md)
 foreach(doc ${hdisim_docs})
   file(STRINGS ${doc} marks REGEX "^<!-- runnable -->$")
+  # docs/python.md runs the Python module, which the sanitizer build has not.
+  if(doc MATCHES "/python\\.md$" AND NOT TARGET hdisim_python)
+    continue()
+  endif()
   if(marks)
     file(RELATIVE_PATH name ${CMAKE_SOURCE_DIR}/docs ${doc})
     string(REGEX REPLACE "[/.]" "_" name ${name})

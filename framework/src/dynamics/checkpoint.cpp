@@ -1,9 +1,11 @@
 #include "hdisim/dynamics/checkpoint.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 #include "hdisim/io/hdf5_file.hpp"
+#include "hdisim/io/xdmf.hpp"
 
 namespace hdisim {
 
@@ -150,7 +152,35 @@ void write_snapshot(const std::filesystem::path& dir, long step, double t_s, con
   const std::size_t nx = c.grid().nx(), ny = c.grid().ny();
   w.write("p_Pa", film.pressure_Pa, ny, nx, "Pa");
   w.write("h_m", film.spacing_m, ny, nx, "m");
+  if (c.contact) w.write("contact_Pa", c.surface->fields().contact_Pa, ny, nx, "Pa");
   w.commit();
+}
+
+void write_snapshot_xdmf(const std::filesystem::path& dir, const std::filesystem::path& xmf, const SliderCase& c) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("snapshot_", 0) == 0 && e.path().extension() == ".h5") files.push_back(e.path());
+  }
+  if (files.empty()) return;
+  std::sort(files.begin(), files.end());  // zero-padded steps: in time order
+  std::vector<io::XdmfStep> steps;
+  const std::string folder = dir.filename().string();
+  for (const auto& f : files) {
+    io::Hdf5Reader r(f);
+    io::XdmfStep s;
+    s.t_s = r.real_attribute("/", "t_s");
+    s.file = folder + "/" + f.filename().string();
+    for (const char* name : {"p_Pa", "h_m", "contact_Pa"})
+      if (r.exists(name)) s.fields.push_back(name);
+    steps.push_back(std::move(s));
+  }
+  io::Hdf5Writer mesh(dir / "mesh.h5");
+  io::write_grid_mesh(mesh, c.grid());
+  mesh.commit();
+  io::write_xdmf(xmf, c.grid(), folder + "/mesh.h5", steps, true);
 }
 
 }  // namespace hdisim

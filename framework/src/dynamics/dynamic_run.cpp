@@ -256,6 +256,8 @@ class DynamicRunner {
   void finish(long n_steps) {
     const long last = stepper_->state().step;
     if (last % kRestartStride == 0 || out_.failure.empty()) save();
+    if (o_.snapshot_every_s > 0)
+      write_snapshot_xdmf(setup_.output_dir / "snapshots", setup_.output_dir / "snapshots.xmf", c_);
     out_.final = stepper_->state();
     out_.completed = out_.failure.empty() && !out_.interrupted && out_.final.step >= n_steps;
     out_.rows = history_->rows();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,14 @@ namespace hdisim::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Debian's HDF5 is built without its thread-safety option: every call into the library
+// (each public member below) holds this lock, so that cases solved in parallel threads
+// (the Python module's thread pools) may write their checkpoints and snapshots at once.
+std::recursive_mutex& hdf5_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
 
 // HDF5 prints its error stack to stderr by default; we report errors ourselves.
 void quiet() {
@@ -120,6 +129,7 @@ void check_finite(const fs::path& file, const std::string& path, std::span<const
 // shutdown crashed on it (SIGSEGV in H5F__close_cb at exit, HDF5 1.10): a checkpoint
 // that could not be written took the failure report's exit code with it.
 Hdf5Writer::Hdf5Writer(fs::path file) : file_(std::move(file)), replacement_(file_) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   quiet();
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (fapl.get() < 0 || H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/0) < 0)
@@ -129,10 +139,12 @@ Hdf5Writer::Hdf5Writer(fs::path file) : file_(std::move(file)), replacement_(fil
 }
 
 Hdf5Writer::~Hdf5Writer() {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ >= 0) H5Fclose(id_);  // in memory: nothing to write; the AtomicReplacement deletes any temporary
 }
 
 void Hdf5Writer::group(const std::string& path) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   if (link_exists(id_, path)) return;
   Handle lcpl = link_creation();
@@ -141,6 +153,7 @@ void Hdf5Writer::group(const std::string& path) {
 }
 
 void Hdf5Writer::write(const std::string& path, std::span<const double> values, const std::string& unit) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   const hsize_t dims[1] = {values.size()};
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   check_finite(file_, path, values);
@@ -155,6 +168,7 @@ void Hdf5Writer::write(const std::string& path, std::span<const double> values, 
 
 void Hdf5Writer::write(const std::string& path, std::span<const double> values, std::size_t rows, std::size_t cols,
                        const std::string& unit) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   if (values.size() != rows * cols)
     throw std::logic_error(file_.string() + ": dataset '" + path + "' has " + std::to_string(values.size()) +
@@ -168,6 +182,22 @@ void Hdf5Writer::write(const std::string& path, std::span<const double> values, 
   if (!values.empty() && H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
     fail(file_, "cannot write dataset '" + path + "'");
   if (!unit.empty()) attribute(path, "unit", unit);
+}
+
+void Hdf5Writer::write(const std::string& path, std::span<const std::int64_t> values, std::size_t rows,
+                       std::size_t cols) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
+  if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
+  if (values.size() != rows * cols)
+    throw std::logic_error(file_.string() + ": dataset '" + path + "' has " + std::to_string(values.size()) +
+                           " values for " + std::to_string(rows) + " x " + std::to_string(cols));
+  const hsize_t dims[2] = {rows, cols};
+  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose);
+  Handle lcpl = link_creation();
+  Handle d(H5Dcreate2(id_, path.c_str(), H5T_STD_I64LE, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!d.ok()) fail(file_, "cannot create dataset '" + path + "'");
+  if (!values.empty() && H5Dwrite(d.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail(file_, "cannot write dataset '" + path + "'");
 }
 
 namespace {
@@ -190,11 +220,13 @@ void put_attribute(hid_t file, const fs::path& name_of_file, const std::string& 
 }  // namespace
 
 void Hdf5Writer::attribute(const std::string& object, const std::string& name, std::int64_t value) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   put_attribute(id_, file_, object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
 }
 
 void Hdf5Writer::attribute(const std::string& object, const std::string& name, double value) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   if (!std::isfinite(value))
     throw std::runtime_error(file_.string() + ": error: refusing to write attribute '" + name + "' of '" + object +
@@ -203,6 +235,7 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, d
 }
 
 void Hdf5Writer::attribute(const std::string& object, const std::string& name, const std::string& value) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": write after commit()");
   Handle type = utf8_string_type();
   const char* text = value.c_str();
@@ -210,6 +243,7 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, c
 }
 
 void Hdf5Writer::commit() {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ < 0) throw std::logic_error(file_.string() + ": commit() twice");
   const hid_t id = id_;
   id_ = -1;
@@ -238,6 +272,7 @@ void Hdf5Writer::commit() {
 // --- reader ---
 
 Hdf5Reader::Hdf5Reader(fs::path file) : file_(std::move(file)) {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   quiet();
   std::error_code ec;
   if (!fs::is_regular_file(file_, ec)) throw std::runtime_error(file_.string() + ": error: no such file");
@@ -250,12 +285,17 @@ Hdf5Reader::Hdf5Reader(fs::path file) : file_(std::move(file)) {
 }
 
 Hdf5Reader::~Hdf5Reader() {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (id_ >= 0) H5Fclose(id_);
 }
 
-bool Hdf5Reader::exists(const std::string& path) const { return link_exists(id_, path); }
+bool Hdf5Reader::exists(const std::string& path) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
+  return link_exists(id_, path);
+}
 
 std::vector<std::string> Hdf5Reader::members(const std::string& group) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   std::vector<std::string> names;
   if (!exists(group)) throw std::runtime_error(file_.string() + ": error: no group '" + group + "'");
   Handle g(H5Gopen2(id_, group.c_str(), H5P_DEFAULT), H5Gclose);
@@ -313,12 +353,14 @@ std::string shape_text(const std::vector<hsize_t>& dims) {
 }  // namespace
 
 std::vector<std::size_t> Hdf5Reader::shape(const std::string& dataset) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Handle d = open_dataset(id_, file_, dataset, *this);
   const auto dims = dims_of(d.get());
   return {dims.begin(), dims.end()};
 }
 
 std::vector<double> Hdf5Reader::read(const std::string& dataset) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Handle d = open_dataset(id_, file_, dataset, *this);
   const auto dims = dims_of(d.get());
   if (dims.size() != 1)
@@ -331,6 +373,7 @@ std::vector<double> Hdf5Reader::read(const std::string& dataset) const {
 }
 
 Matrix Hdf5Reader::read_matrix(const std::string& dataset) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Handle d = open_dataset(id_, file_, dataset, *this);
   const auto dims = dims_of(d.get());
   if (dims.size() != 2)
@@ -367,6 +410,7 @@ Attribute open_attribute(hid_t file, const fs::path& name_of_file, const std::st
 }  // namespace
 
 bool Hdf5Reader::has_attribute(const std::string& object, const std::string& name) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   if (!link_exists(id_, object)) return false;
   const htri_t r = H5Aexists_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
   H5Eclear2(H5E_DEFAULT);
@@ -374,6 +418,7 @@ bool Hdf5Reader::has_attribute(const std::string& object, const std::string& nam
 }
 
 std::int64_t Hdf5Reader::integer_attribute(const std::string& object, const std::string& name) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Attribute a = open_attribute(id_, file_, object, name);
   if (a.type_class != H5T_INTEGER)
     throw std::runtime_error(file_.string() + ": error: attribute '" + name + "' of '" + object + "' is not an integer");
@@ -383,6 +428,7 @@ std::int64_t Hdf5Reader::integer_attribute(const std::string& object, const std:
 }
 
 double Hdf5Reader::real_attribute(const std::string& object, const std::string& name) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Attribute a = open_attribute(id_, file_, object, name);
   if (a.type_class != H5T_FLOAT && a.type_class != H5T_INTEGER)
     throw std::runtime_error(file_.string() + ": error: attribute '" + name + "' of '" + object + "' is not a number");
@@ -392,6 +438,7 @@ double Hdf5Reader::real_attribute(const std::string& object, const std::string& 
 }
 
 std::string Hdf5Reader::string_attribute(const std::string& object, const std::string& name) const {
+  const std::lock_guard<std::recursive_mutex> lock(hdf5_mutex());
   Attribute a = open_attribute(id_, file_, object, name);
   if (a.type_class != H5T_STRING)
     throw std::runtime_error(file_.string() + ": error: attribute '" + name + "' of '" + object + "' is not a string");

@@ -143,11 +143,13 @@ PluginRegistry::~PluginRegistry() = default;
 PluginRegistry::PluginRegistry(PluginRegistry&&) noexcept = default;
 PluginRegistry& PluginRegistry::operator=(PluginRegistry&&) noexcept = default;
 
-PluginRegistry PluginRegistry::with_defaults() {
+PluginRegistry PluginRegistry::with_defaults() { return with_defaults(builtin_plugin_dir()); }
+
+PluginRegistry PluginRegistry::with_defaults(const fs::path& builtin) {
   PluginRegistry registry;
   // An installation without built-in plugins is legitimate (an SDK-only package);
   // the "unknown plugin" messages then list the folders searched.
-  if (const fs::path builtin = builtin_plugin_dir(); fs::is_directory(builtin)) registry.scan(builtin);
+  if (fs::is_directory(builtin)) registry.scan(builtin);
   if (const char* env = std::getenv("HDISIM_PLUGIN_PATH")) {
     std::string_view rest = env;
     while (!rest.empty()) {

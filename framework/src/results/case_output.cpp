@@ -6,30 +6,63 @@
 #include "hdisim/assembly/model_range.hpp"
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/io/field_csv.hpp"
+#include "hdisim/io/hdf5_file.hpp"
+#include "hdisim/io/xdmf.hpp"
 #include "hdisim/io/plot.hpp"
 
 namespace hdisim {
 
+std::vector<CaseField> case_fields(const SliderCase& c, const BearingSolution& s) {
+  std::vector<double> gauge(s.pressure_Pa.size());
+  for (std::size_t k = 0; k < gauge.size(); ++k) gauge[k] = s.pressure_Pa[k] - c.air.pressure_Pa;
+  std::vector<CaseField> fields{{"p_Pa", s.pressure_Pa},
+                                {"p_gauge_Pa", std::move(gauge)},
+                                {"h_m", s.spacing_m},
+                                {"depth_m", c.solver->depth_m()},
+                                {"shear_x_Pa", s.shear_x_Pa},
+                                {"shear_y_Pa", s.shear_y_Pa}};
+  const SurfaceFields& f = c.surface->fields();
+  if (c.contact) fields.push_back({"contact_Pa", f.contact_Pa});
+  if (c.adhesion) fields.push_back({"adhesion_Pa", f.adhesion_Pa});
+  if (c.friction && c.contact) {
+    fields.push_back({"friction_x_Pa", f.friction_x_Pa});
+    fields.push_back({"friction_y_Pa", f.friction_y_Pa});
+  }
+  return fields;
+}
+
+namespace {
+
+// <stem>_fields.h5 and the <stem>_fields.xmf that shows it in ParaView.
+void write_field_xdmf(const std::filesystem::path& dir, const std::string& stem, const Grid& g,
+                      const std::vector<CaseField>& fields) {
+  const std::string h5 = stem + "_fields.h5";
+  io::Hdf5Writer w(dir / h5);
+  w.write("x_m", g.x_m, "m");
+  w.write("y_m", g.y_m, "m");
+  io::write_grid_mesh(w, g);
+  io::XdmfStep step;
+  for (const auto& f : fields) {
+    // The unit is the name's suffix after its last '_' ("p_gauge_Pa": Pa, "h_m": m).
+    w.write(f.name, f.values, g.ny(), g.nx(), f.name.substr(f.name.rfind('_') + 1));
+    step.fields.push_back(f.name);
+  }
+  w.commit();
+  step.file = h5;
+  io::write_xdmf(dir / (stem + "_fields.xmf"), g, h5, {step}, false);
+}
+
+}  // namespace
+
 void write_case_fields(const std::filesystem::path& dir, const std::string& stem, const SliderCase& c,
                        const BearingSolution& s) {
   const Grid& g = c.grid();
-  std::vector<double> gauge(s.pressure_Pa.size());
-  for (std::size_t k = 0; k < gauge.size(); ++k) gauge[k] = s.pressure_Pa[k] - c.air.pressure_Pa;
-  std::vector<io::Column> columns{{"p_Pa", s.pressure_Pa},
-                                  {"p_gauge_Pa", gauge},
-                                  {"h_m", s.spacing_m},
-                                  {"depth_m", c.solver->depth_m()},
-                                  {"shear_x_Pa", s.shear_x_Pa},
-                                  {"shear_y_Pa", s.shear_y_Pa}};
-  const SurfaceFields& f = c.surface->fields();
-  if (c.contact) columns.push_back({"contact_Pa", f.contact_Pa});
-  if (c.adhesion) columns.push_back({"adhesion_Pa", f.adhesion_Pa});
-  if (c.friction && c.contact) {
-    columns.push_back({"friction_x_Pa", f.friction_x_Pa});
-    columns.push_back({"friction_y_Pa", f.friction_y_Pa});
-  }
+  const std::vector<CaseField> fields = case_fields(c, s);
+  std::vector<io::Column> columns;
+  for (const auto& f : fields) columns.push_back({f.name, f.values});
   const auto csv = dir / (stem + "_fields.csv");
   io::write_field_csv(csv, g, columns);
+  write_field_xdmf(dir, stem, g, fields);
   if (!c.output.plots) return;
   io::plot_field(csv, "p_gauge_Pa", dir / (stem + "_pressure.png"),
                  "Air-bearing pressure above ambient (" + c.slip.name + " slip)", "p - p_a (kPa)", 1e-3);

@@ -5,22 +5,21 @@
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/results/case_output.hpp"
 #include "hdisim/results/case_results.hpp"
+#include "hdisim/results/case_solutions.hpp"
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/io/json.hpp"
 
 namespace hdisim {
 
-int pressure_results(const RunConfig& config, const PluginRegistry& registry, ResultDir& results,
-                    std::ostream& out) {
-  SliderCase c = make_case(config, registry);
-  const BearingSolution s = c.solver->solve(c.attitude);
-  SurfaceLoads sl;
+PressureSolve solve_pressure(SliderCase& c) {
+  PressureSolve out{c.solver->solve(c.attitude), SurfaceLoads{}, io::Json()};
+  const BearingSolution& s = out.bearing;
+  SurfaceLoads& sl = out.surface;
   c.surface->evaluate(s.spacing_m, InPlaneMotion{}, sl);
   const std::vector<std::string> warnings = range_warnings(c, s, sl, "pressure");
-  const std::filesystem::path dir = results.staging();
   const double fh_transducer = transducer_spacing_m(c, c.attitude);
 
-  io::Json j;
+  io::Json& j = out.json;
   j.set("load_N", s.loads.load_N)
       .set("center_of_pressure_m", std::vector<double>{s.loads.center_of_pressure_m[0], s.loads.center_of_pressure_m[1]})
       .set("fh_min_m", s.fh_min_m)
@@ -39,7 +38,17 @@ int pressure_results(const RunConfig& config, const PluginRegistry& registry, Re
       .set("grid", std::vector<double>{double(c.solver->grid().nx()), double(c.solver->grid().ny())})
       .set("fields", "pressure_fields.csv")
       .set("warnings", warnings);
-  j.write(dir / "pressure.json");
+  return out;
+}
+
+int pressure_results(const RunConfig& config, const PluginRegistry& registry, ResultDir& results,
+                    std::ostream& out) {
+  SliderCase c = make_case(config, registry);
+  const PressureSolve solved = solve_pressure(c);
+  const BearingSolution& s = solved.bearing;
+  const SurfaceLoads& sl = solved.surface;
+  const std::filesystem::path dir = results.staging();
+  solved.json.write(dir / "pressure.json");
   write_case_fields(dir, "pressure", c, s);
 
   char line[1024];

@@ -14,6 +14,7 @@
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/io/plot.hpp"
 #include "hdisim/results/case_results.hpp"
+#include "hdisim/results/case_solutions.hpp"
 #include "hdisim/results/run_statistics.hpp"
 
 namespace hdisim {
@@ -122,16 +123,19 @@ DynamicRunResult advance(DynamicRun& run, bool stop_on_signals) {
   return r;
 }
 
-RunFailure failure_of(const DynamicRunResult& r, const ResultDir& results) {
+}  // namespace
+
+RunFailure run_failure(const DynamicRunResult& r, const std::filesystem::path& history_file) {
   io::Json d;
   d.set("t_s", r.final.t_s).set("step", r.final.step).set("history", "history.csv");
   if (r.failure_cause == "physically_invalid")
     d.set("x_m", r.invalid.x_m).set("y_m", r.invalid.y_m).set("fh_min_m", r.invalid.spacing_m);
   d.set("warnings", r.warnings);
   return RunFailure(r.failure_cause.empty() ? "diverged" : r.failure_cause,
-                    "run: " + r.failure + "; the history so far is in " + results.final_path("history.csv").string(),
-                    d);
+                    "run: " + r.failure + "; the history so far is in " + history_file.string(), d);
 }
+
+namespace {
 
 // summary.json's `settings`: the options and the case the run was made with.
 io::Json settings_of(const DynamicsOptions& o, const SliderCase& c) {
@@ -184,6 +188,16 @@ io::Json summary_of(const DynamicRun& run, const DynamicRunResult& r, const io::
   return j;
 }
 
+}  // namespace
+
+io::Json run_summary(const DynamicRun& run, const DynamicRunResult& r, const HistoryTable& history,
+                     const std::filesystem::path& spectra_csv, const std::string& resume_command) {
+  const double dt = run.setup.dynamics.dt_s * run.setup.dynamics.output_every;
+  return summary_of(run, r, history_statistics(history, dt, spectra_csv), resume_command);
+}
+
+namespace {
+
 void print_summary(const DynamicRun& run, const DynamicRunResult& r, const io::Json& signals, std::size_t rows,
                    const ResultDir& results, std::ostream& out) {
   const StepperState& s = r.final;
@@ -234,16 +248,17 @@ int run_results(const RunConfig& config, const PluginRegistry& registry, ResultD
   results.live("history.csv");
   results.live("checkpoint.h5");
   results.live("snapshots");
+  results.live("snapshots.xmf");
   const DynamicRunResult r = advance(run, request.stop_on_signals);
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
-  if (!r.failure.empty()) throw failure_of(r, results);
+  if (!r.failure.empty()) throw run_failure(r, results.final_path("history.csv"));
 
   // Spectra and statistics of every signal over the history written so far.
   const HistoryTable h = read_history(results.final_path("history.csv"));
-  const double dt = run.setup.dynamics.dt_s * run.setup.dynamics.output_every;
   const auto dir = results.staging();
-  const io::Json signals = history_statistics(h, dt, dir / "spectra.csv");
-  summary_of(run, r, signals, request.resume_command).write(dir / "summary.json");
+  const io::Json summary = run_summary(run, r, h, dir / "spectra.csv", request.resume_command);
+  summary.write(dir / "summary.json");
+  const io::Json signals(summary.value()["signals"]);
   if (run.c.output.plots && h.rows() >= 8) {
     io::plot_dynamics(results.final_path("history.csv"), dir / "spectra.csv", dir / "dynamics.png",
                       "Slider response (" + run.c.slip.name + " slip)");

@@ -9,6 +9,7 @@
 #include "hdisim/results/case_output.hpp"
 #include "hdisim/assembly/equilibrium_hint.hpp"
 #include "hdisim/results/case_results.hpp"
+#include "hdisim/results/case_solutions.hpp"
 #include "hdisim/results/result_dir.hpp"
 #include "hdisim/io/field_csv.hpp"
 #include "hdisim/io/json.hpp"
@@ -78,7 +79,7 @@ RunFailure failure_of(const SteadyResult& r, const SliderCase& c, const RunConfi
                        .set("history", "steady_history.csv"));
 }
 
-io::Json steady_json(const SteadyResult& r, const SliderCase& c, double fh_transducer,
+io::Json result_json(const SteadyResult& r, const SliderCase& c, double fh_transducer,
                      const std::vector<std::string>& warnings) {
   const BearingSolution& s = r.bearing;
   const SurfaceLoads& sl = r.loads.surface;
@@ -145,12 +146,20 @@ void print_steady(const SteadyResult& r, const SliderCase& c, double fh_transduc
 
 }  // namespace
 
+SteadyResult solve_case_steady(SliderCase& c, const RunConfig& config) {
+  return solve_steady(steady_problem(c), c.attitude, SteadyOptions::from(config.section("steady")));
+}
+
+io::Json steady_result_json(const SteadyResult& r, const SliderCase& c, const RunConfig& config,
+                            const PluginRegistry& registry) {
+  if (!r.converged) throw failure_of(r, c, config, registry);
+  const std::vector<std::string> warnings = range_warnings(c, r.bearing, r.loads.surface, "steady");
+  return result_json(r, c, transducer_spacing_m(c, r.attitude), warnings);
+}
+
 int steady_results(const RunConfig& config, const PluginRegistry& registry, ResultDir& results, std::ostream& out) {
   SliderCase c = make_case(config, registry);
-  const SteadyResult r = solve_steady(steady_problem(c), c.attitude, SteadyOptions::from(config.section("steady")));
-  const BearingSolution& s = r.bearing;
-  const SurfaceLoads& sl = r.loads.surface;
-  const double fh_transducer = transducer_spacing_m(c, r.attitude);
+  const SteadyResult r = solve_case_steady(c, config);
   const std::filesystem::path dir = results.staging();
   // The history explains a failure as well as a result.
   results.keep_on_failure("steady_history.csv");
@@ -159,13 +168,10 @@ int steady_results(const RunConfig& config, const PluginRegistry& registry, Resu
   if (c.output.plots)
     io::plot_lines(dir / "steady_history.csv", "iteration_1", {"fh_m", "pitch_rad", "roll_rad", "force_error_1"},
                    dir / "steady_history.png", "Steady attitude iterations");
-  if (!r.converged) throw failure_of(r, c, config, registry);
+  steady_result_json(r, c, config, registry).write(dir / "steady.json");
+  write_case_fields(dir, "steady", c, r.bearing);
 
-  const std::vector<std::string> warnings = range_warnings(c, s, sl, "steady");
-  steady_json(r, c, fh_transducer, warnings).write(dir / "steady.json");
-  write_case_fields(dir, "steady", c, s);
-
-  print_steady(r, c, fh_transducer, results, out);
+  print_steady(r, c, transducer_spacing_m(c, r.attitude), results, out);
   return 0;
 }
 

@@ -30,8 +30,13 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& cp, c
 Checkpoint read_checkpoint(const std::filesystem::path& file, const SliderCase& c, double dt_s);
 
 // OUTPUT/snapshots/snapshot_<step>.h5: t_s, x_m, y_m and the pressure and spacing
-// fields (ny x nx, row-major) of the accepted film.
+// fields (ny x nx, row-major) of the accepted film, and the contact pressure
+// (contact_Pa, with contact on) of the accepted step.
 void write_snapshot(const std::filesystem::path& dir, long step, double t_s, const BearingSolution& film,
                     const SliderCase& c);
+// OUTPUT/snapshots.xmf (XDMF 3, for ParaView): the snapshots in `dir` (every
+// snapshot_<step>.h5 there, a resumed run's earlier ones too) as a temporal collection
+// on the grid's mesh, written to dir/mesh.h5. Nothing when there are no snapshots.
+void write_snapshot_xdmf(const std::filesystem::path& dir, const std::filesystem::path& xmf, const SliderCase& c);
 
 }  // namespace hdisim

@@ -21,8 +21,9 @@
 namespace hdisim::io {
 
 // Every error is a std::runtime_error "FILE: error: ..." naming the dataset or
-// attribute and what HDF5 reported. Not for concurrent use from several threads
-// (Debian's HDF5 is built without its thread-safety option).
+// attribute and what HDF5 reported. Readers and writers may be used from several
+// threads at once: every call holds one process-wide lock (Debian's HDF5 is built
+// without its thread-safety option).
 
 // A 2-D dataset read back: values row-major, values[r * cols + c].
 struct Matrix {
@@ -44,6 +45,8 @@ class Hdf5Writer {
   // Row-major: values.size() must be rows * cols.
   void write(const std::string& path, std::span<const double> values, std::size_t rows, std::size_t cols,
              const std::string& unit = "");
+  // 64-bit integers, row-major (mesh connectivity: node indices).
+  void write(const std::string& path, std::span<const std::int64_t> values, std::size_t rows, std::size_t cols);
   // Attributes of an existing group or dataset ("/" is the file's root group).
   void attribute(const std::string& object, const std::string& name, std::int64_t value);
   void attribute(const std::string& object, const std::string& name, double value);

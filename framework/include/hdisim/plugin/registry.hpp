@@ -40,6 +40,9 @@ class PluginRegistry {
 
   // The built-in folder and $HDISIM_PLUGIN_PATH (colon-separated), scanned.
   static PluginRegistry with_defaults();
+  // The same with another built-in folder: a caller that is not the executable (the
+  // Python module, found by its own location) names the folder it was installed with.
+  static PluginRegistry with_defaults(const std::filesystem::path& builtin_dir);
 
   // Registers every plugin library in `dir` (non-recursive; *.so, in name order). A
   // plugin folder holds plugins only: a library that is not an hdisim plugin, or is

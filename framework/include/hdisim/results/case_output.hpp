@@ -11,10 +11,20 @@
 
 namespace hdisim {
 
-// OUTPUT/<stem>_fields.csv (x_m, y_m, p_Pa, p_gauge_Pa, h_m, depth_m, shear_x_Pa,
+// The fields of a solved case, one value per node (j * nx + i), named with their units
+// as the field files name them: p_Pa, p_gauge_Pa, h_m, depth_m, shear_x_Pa,
 // shear_y_Pa, and contact_Pa, adhesion_Pa, friction_x_Pa, friction_y_Pa when that
-// physics is on) and, when plots are on, <stem>_pressure.png, <stem>_spacing.png and
-// <stem>_contact.png (with contact on).
+// physics is on (c.surface->fields(): the surface physics as last evaluated).
+struct CaseField {
+  std::string name;
+  std::vector<double> values;
+};
+std::vector<CaseField> case_fields(const SliderCase& c, const BearingSolution& s);
+
+// OUTPUT/<stem>_fields.csv (x_m, y_m and case_fields), the same fields in
+// <stem>_fields.h5 (x_m, y_m and each field ny x nx, with the grid's mesh) described
+// by <stem>_fields.xmf (XDMF 3, for ParaView: io/xdmf.hpp) and, when plots are on,
+// <stem>_pressure.png, <stem>_spacing.png and <stem>_contact.png (with contact on).
 void write_case_fields(const std::filesystem::path& dir, const std::string& stem, const SliderCase& c,
                        const BearingSolution& s);
 
