@@ -51,12 +51,15 @@ std::string grid_xml(const Grid& g, const std::string& mesh_file, const XdmfStep
                 indent.c_str(), cells, indent.c_str(), cells, mesh_file.c_str(), indent.c_str(), indent.c_str(),
                 indent.c_str(), nx * ny, mesh_file.c_str(), indent.c_str());
   x += buf;
+  // The dimensions as the file has them: ParaView reads nx * ny node values either way.
+  const std::string dims = step.flat ? std::to_string(nx * ny) : std::to_string(ny) + " " + std::to_string(nx);
   for (const auto& f : step.fields) {
     std::snprintf(buf, sizeof buf,
                   "%s  <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-                  "%s    <DataItem DataType=\"Float\" Precision=\"8\" Dimensions=\"%zu %zu\" Format=\"HDF\">%s:/%s</DataItem>\n"
+                  "%s    <DataItem DataType=\"Float\" Precision=\"8\" Dimensions=\"%s\" Format=\"HDF\">%s:/%s</DataItem>\n"
                   "%s  </Attribute>\n",
-                  indent.c_str(), f.c_str(), indent.c_str(), ny, nx, step.file.c_str(), f.c_str(), indent.c_str());
+                  indent.c_str(), f.c_str(), indent.c_str(), dims.c_str(), step.file.c_str(), f.c_str(),
+                  indent.c_str());
     x += buf;
   }
   return x + indent + "</Grid>\n";

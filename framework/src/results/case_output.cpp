@@ -44,11 +44,12 @@ void write_field_xdmf(const std::filesystem::path& dir, const std::string& stem,
   io::XdmfStep step;
   for (const auto& f : fields) {
     // The unit is the name's suffix after its last '_' ("p_gauge_Pa": Pa, "h_m": m).
-    w.write(f.name, f.values, g.ny(), g.nx(), f.name.substr(f.name.rfind('_') + 1));
+    w.write(f.name, f.values, f.name.substr(f.name.rfind('_') + 1));
     step.fields.push_back(f.name);
   }
   w.commit();
   step.file = h5;
+  step.flat = true;
   io::write_xdmf(dir / (stem + "_fields.xmf"), g, h5, {step}, false);
 }
 

@@ -19,7 +19,10 @@ void write_grid_mesh(Hdf5Writer& w, const Grid& g);
 struct XdmfStep {
   double t_s = 0;
   std::string file;                 // the HDF5 file of the fields, relative to the .xmf
-  std::vector<std::string> fields;  // its datasets (ny x nx), named with their units
+  std::vector<std::string> fields;  // its datasets, named with their units
+  // The fields' shape in the file: nx * ny values in node order (what meshio.read
+  // accepts), or ny x nx (a run's snapshots, as h5py users index them).
+  bool flat = false;
 };
 
 // `mesh_file` (relative to the .xmf) holds write_grid_mesh's datasets. temporal: a

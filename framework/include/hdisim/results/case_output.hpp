@@ -22,7 +22,8 @@ struct CaseField {
 std::vector<CaseField> case_fields(const SliderCase& c, const BearingSolution& s);
 
 // OUTPUT/<stem>_fields.csv (x_m, y_m and case_fields), the same fields in
-// <stem>_fields.h5 (x_m, y_m and each field ny x nx, with the grid's mesh) described
+// <stem>_fields.h5 (x_m, y_m, each field as nx * ny values in the CSV's node order,
+// and the grid's mesh) described
 // by <stem>_fields.xmf (XDMF 3, for ParaView: io/xdmf.hpp) and, when plots are on,
 // <stem>_pressure.png, <stem>_spacing.png and <stem>_contact.png (with contact on).
 void write_case_fields(const std::filesystem::path& dir, const std::string& stem, const SliderCase& c,
