@@ -15,6 +15,7 @@ packages=(g++ cmake make pkg-config
           libeigen3-dev libsuitesparse-dev libboost-dev libboost-filesystem-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libfftw3-dev libhdf5-dev nlohmann-json3-dev libnlopt-dev
           python3-matplotlib python3-numpy python3-h5py
+          pybind11-dev python3-dev python3-pytest python3-meshio
           snakemake slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do

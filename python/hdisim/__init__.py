@@ -32,7 +32,7 @@ __all__ = ["load", "plugins", "Case", "Result", "RunResult", "Fields", "ConfigEr
 
 #: The built-in plugins' folder: beside this package in the build tree and installed
 #: (the CLI finds it beside its executable). $HDISIM_PLUGIN_PATH is searched after it.
-BUILTIN_PLUGIN_DIR = _os.path.normpath(_os.path.join(_os.path.dirname(__file__), _PLUGIN_DIR_RELATIVE))
+BUILTIN_PLUGIN_DIR = _os.path.normpath(_os.path.join(_os.path.dirname(_os.path.realpath(__file__)), _PLUGIN_DIR_RELATIVE))
 
 
 def _paths(plugin_path):
