@@ -4,6 +4,7 @@ history.csv."""
 import h5py
 import meshio
 import numpy as np
+import pytest
 
 from conftest import CONFIG, RUN_100, SMALL, cli, read_csv, set_args
 
@@ -50,5 +51,5 @@ def test_run_snapshots_xdmf_is_a_time_series(tmp_path):
             assert abs(history["t_s"][row] - t) < 1e-12
             # The snapshot's smallest spacing is the history's fh_min_m at that step
             # (12 digits in the CSV).
-            assert data["h_m"].min() == __import__("pytest").approx(history["fh_min_m"][row], rel=1e-9)
+            assert data["h_m"].min() == pytest.approx(history["fh_min_m"][row], rel=1e-9)
             assert data["contact_Pa"].max() >= 0
