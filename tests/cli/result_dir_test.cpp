@@ -173,8 +173,11 @@ TEST(ResultDir, RefusesAnOutputPathThatIsNotAFolder) {
     ResultDir r(dir / "taken" / "sub", "frob", "-o y");
     FAIL();
   } catch (const hdisim::ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "-o y: error: [output] dir: cannot create the output folder '" +
-                                         (dir / "taken" / "sub").string() + "': Not a directory");
+    // The file in the way is named, not the filesystem's "Not a directory".
+    EXPECT_EQ(std::string(e.what()), "-o y: error: [output] dir: '" + (dir / "taken" / "sub").string() +
+                                         "': its parent '" + (dir / "taken").string() +
+                                         "' is a regular file; expected a folder for the results (it is created "
+                                         "when missing)");
   }
   fs::remove_all(dir);
 }

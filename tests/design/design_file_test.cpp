@@ -127,3 +127,31 @@ TEST(DesignFile, ObjectiveNeedsExactlyOneGoal) {
   EXPECT_EQ(line, 10);
   EXPECT_NE(m.find("exactly one"), std::string::npos) << m;
 }
+
+// A result folder that is a file is refused before any solve, at the key or option
+// that named it (not as the filesystem's "Not a directory").
+TEST(DesignFile, AnOutputFolderThatIsAFileIsRefusedWhereItWasNamed) {
+  const fs::path dir = fresh_dir("output_is_a_file");
+  const fs::path file = write_design(dir, "algorithm = \"cobyla\"", kPreloadDesign);
+  std::ofstream(dir / "out") << "a file\n";
+  auto reg = registry();
+  try {
+    hdisim::design::load_design(file, reg);
+    ADD_FAILURE() << "no error";
+  } catch (const hdisim::ConfigError& e) {
+    EXPECT_EQ(e.line(), 3);  // [design] output_dir
+    EXPECT_NE(std::string(e.what()).find("[design] output_dir: '" + (dir / "out").string() +
+                                         "' is a regular file; expected a folder"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    hdisim::design::load_design(file, reg, (dir / "out" / "deeper").string());
+    ADD_FAILURE() << "no error";
+  } catch (const hdisim::ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("-o " + (dir / "out" / "deeper").string() + ": error: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("its parent '" + (dir / "out").string() + "' is a regular file"),
+              std::string::npos)
+        << e.what();
+  }
+}

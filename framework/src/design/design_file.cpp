@@ -14,6 +14,7 @@
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/schema.hpp"
+#include "hdisim/io/output_folder.hpp"
 #include "hdisim/design/design.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/sections/run_schema.hpp"
@@ -420,6 +421,12 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
   r.out.output_dir = !output_dir.empty()          ? fs::path(output_dir)
                      : !p.string("output_dir").empty() ? fs::path(p.string("output_dir"))
                                                        : fs::path("out") / file.stem();
+  if (const std::string problem = io::not_a_folder_problem(r.out.output_dir); !problem.empty()) {
+    if (!output_dir.empty()) throw ConfigError("-o " + output_dir + ": error: " + problem, name, 0, 0, "");
+    if (!p.string("output_dir").empty())
+      r.diag.fail("design.output_dir", dt->get("output_dir")->source(), "[design] output_dir: " + problem);
+    throw ConfigError(name + ": error: " + problem + " (-o DIR writes elsewhere)", name, 0, 0, "");
+  }
   if (const toml::node* s = root.get("set")) {
     if (!s->is_table()) r.diag.fail("set", s->source(), "[set] must be a table of SECTION.KEY = value");
     r.read_set(*s->as_table(), "");

@@ -21,6 +21,7 @@
 #include "hdisim/io/json.hpp"
 #include "hdisim/io/plot.hpp"
 #include "hdisim/plugin/suggest.hpp"
+#include "hdisim/io/output_folder.hpp"
 
 namespace hdisim::design {
 
@@ -328,7 +329,7 @@ nlopt_algorithm algorithm(const std::string& name) {
 
 Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& options, std::ostream& out) {
   const fs::path dir = d.output_dir;
-  fs::create_directories(dir);
+  if (const std::string problem = io::create_output_folder(dir); !problem.empty()) throw std::runtime_error(problem);
   Loop loop{d, registry, options, out, dir / "design.csv", dir / "evaluation", {}, 0, {}, -1, 1, nullptr, nullptr, false};
   if (options.resume && fs::exists(loop.csv_path)) {
     loop.replay = read_rows(d, loop.csv_path);

@@ -17,6 +17,7 @@
 #include "hdisim/core/usage_error.hpp"
 #include "hdisim/geometry/geometry_error.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "hdisim/io/output_folder.hpp"
 #include "hdisim/io/output_spec.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 
@@ -25,17 +26,6 @@ namespace hdisim {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string describe_type(fs::file_type t) {
-  switch (t) {
-    case fs::file_type::regular: return "a regular file";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::fifo: return "a named pipe";
-    case fs::file_type::socket: return "a socket";
-    default: return "not a folder";
-  }
-}
 
 std::string manifest_name(const std::string& command) { return ".hdisim_" + command + "_files"; }
 // A process's staging folder is this followed by its id.
@@ -128,11 +118,7 @@ void remove_stale_staging(const fs::path& dir, const std::string& command) {
 }
 
 void refuse_non_folder(const fs::path& dir, const ValueOrigin& origin) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(dir, ec);
-  if (fs::exists(st) && !fs::is_directory(st))
-    refuse(origin, "'" + dir.string() + "' is " + describe_type(st.type()) +
-                       "; expected a folder for the results (it is created when missing)");
+  if (const std::string problem = io::not_a_folder_problem(dir); !problem.empty()) refuse(origin, problem);
 }
 }  // namespace
 
@@ -143,10 +129,8 @@ void ResultDir::check_folder(const RunConfig& config) {
 ResultDir::ResultDir(fs::path dir, std::string command, const ValueOrigin& origin)
     : dir_(dir.empty() ? fs::path(".") : std::move(dir)), origin_(origin), command_(std::move(command)) {
   const auto refuse = [&](const std::string& why) { hdisim::refuse(origin, why); };
-  refuse_non_folder(dir_, origin);
+  if (const std::string problem = io::create_output_folder(dir_); !problem.empty()) refuse(problem);
   std::error_code ec;
-  fs::create_directories(dir_, ec);
-  if (ec) refuse("cannot create the output folder '" + dir_.string() + "': " + ec.message());
   // One staging folder per process: two runs into the same folder do not take each
   // other's (the later commit's files win).
   remove_stale_staging(dir_, command_);

@@ -19,6 +19,7 @@
 #include "hdisim/io/plot.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/io/process.hpp"
+#include "hdisim/io/output_folder.hpp"
 
 namespace hdisim::study {
 
@@ -234,7 +235,7 @@ void write_manifest(const Study& study, const RunOptions& options) {
       .set("plot_signals", strings(study.plot_signals))
       .set("axes", io::Json::array(std::move(axis_items)))
       .set("cases", io::Json::array(std::move(case_items)));
-  fs::create_directories(dir);
+  if (const std::string problem = io::create_output_folder(dir); !problem.empty()) throw std::runtime_error(problem);
   // Rewritten only when it changes: an unchanged study leaves every file as it was.
   const std::string text = j.dump() + "\n";
   if (slurp(dir / "cases.json") != text) {
@@ -367,7 +368,7 @@ int compare_runs(const std::vector<fs::path>& runs, const std::vector<std::strin
   for (const auto& l : labels) args.insert(args.end(), {"--label", l});
   args.push_back("--");
   for (const auto& r : runs) args.push_back(fs::absolute(r).string());
-  fs::create_directories(out_dir);
+  if (const std::string problem = io::create_output_folder(out_dir); !problem.empty()) throw std::runtime_error(problem);
   return run_collect(args, out);
 }
 
