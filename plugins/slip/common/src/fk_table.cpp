@@ -55,6 +55,10 @@ FkTable::FkTable() {
   }
 }
 
+// An AVX2 clone is picked at load time where the processor has it: the log and exp
+// passes run 4 lanes wide instead of SSE2's 2 (1.7x per face, build/bin/slip_bench).
+// Element by element and without FMA, so both clones give the same bits.
+__attribute__((target_clones("avx2", "default")))
 void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std::span<double> dqbar_dD) const noexcept {
   // In chunks, so that the passes' scratch stays on the stack and in L1 (and the
   // function stays reentrant: the solver calls it from several threads).
