@@ -78,4 +78,13 @@ if(HDISIM_BUILD_TESTS)
     set_tests_properties(Python.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
       "PYTHONPATH=${HDISIM_PYTHON_BUILD_DIR};HDISIM_BIN=$<TARGET_FILE:hdisim>;HDISIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};HDISIM_PLUGIN_PATH=")
   endforeach()
+  # ParaView's own reader on the XDMF files, where ParaView is installed (Debian's
+  # paraview and python3-paraview, ~1 GB: not among the bootstrap's packages).
+  find_program(HDISIM_PVPYTHON pvpython)
+  if(HDISIM_PVPYTHON)
+    add_test(NAME Python.paraview
+             COMMAND ${HDISIM_PVPYTHON} --force-offscreen-rendering ${CMAKE_SOURCE_DIR}/tests/python/paraview_check.py)
+    set_tests_properties(Python.paraview PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "HDISIM_BIN=$<TARGET_FILE:hdisim>;HDISIM_SOURCE_DIR=${CMAKE_SOURCE_DIR};HDISIM_PLUGIN_PATH=")
+  endif()
 endif()
