@@ -101,6 +101,23 @@ std::vector<RangeNote> range_notes(const SliderCase& c, const BearingSolution* f
   return out;
 }
 
+InvalidState invalid_solved_state(const SliderCase& c, const BearingSolution& s, const std::vector<RangeNote>& notes,
+                                  const std::string& command) {
+  if (!c.contact && !(s.fh_min_m > 0)) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "%s: the slider is in the disk: the spacing is %.4g nm at x = %.4f mm, y = %.4f mm, and without a "
+                  "contact model ([contact] model) the air bearing has no meaning at a spacing <= 0 (raise [attitude] "
+                  "fh_m or pitch_rad, or choose a [contact] model)",
+                  command.c_str(), s.fh_min_m * 1e9, s.fh_min_location_m[0] * 1e3, s.fh_min_location_m[1] * 1e3);
+    return InvalidState{buf, s.fh_min_location_m[0], s.fh_min_location_m[1], s.fh_min_m};
+  }
+  if (const RangeNote* bad = first_invalid(notes))
+    return InvalidState{command + ": the contact is past what its model is valid for: " + bad->line(), bad->range.x_m,
+                        bad->range.y_m, s.fh_min_m};
+  return {};
+}
+
 const RangeNote* first_invalid(const std::vector<RangeNote>& notes) {
   for (const RangeNote& n : notes)
     if (n.range.invalid) return &n;

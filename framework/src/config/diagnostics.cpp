@@ -1,4 +1,4 @@
-#include "diagnostics.hpp"
+#include "hdisim/config/diagnostics.hpp"
 
 #include "hdisim/config/loader.hpp"
 

@@ -4,14 +4,14 @@
 #include <set>
 #include <sstream>
 
-#include "diagnostics.hpp"
+#include "hdisim/config/diagnostics.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/kinds.hpp"
 #include "hdisim/plugin/suggest.hpp"
-#include "overrides.hpp"
-#include "section_validator.hpp"
-#include "toml_values.hpp"
+#include "hdisim/config/overrides.hpp"
+#include "hdisim/config/section_validator.hpp"
+#include "hdisim/config/toml_values.hpp"
 
 namespace hdisim {
 

@@ -1,4 +1,4 @@
-#include "overrides.hpp"
+#include "hdisim/config/overrides.hpp"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include "hdisim/config/schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/text.hpp"
-#include "toml_values.hpp"
+#include "hdisim/config/toml_values.hpp"
 
 namespace hdisim::config_detail {
 

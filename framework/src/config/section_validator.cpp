@@ -1,9 +1,9 @@
-#include "section_validator.hpp"
+#include "hdisim/config/section_validator.hpp"
 
 #include <algorithm>
 
 #include "hdisim/plugin/suggest.hpp"
-#include "toml_values.hpp"
+#include "hdisim/config/toml_values.hpp"
 
 namespace hdisim::config_detail {
 

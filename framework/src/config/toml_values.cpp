@@ -1,4 +1,4 @@
-#include "toml_values.hpp"
+#include "hdisim/config/toml_values.hpp"
 
 #include <sstream>
 

@@ -8,8 +8,8 @@
 
 #include <toml++/toml.h>
 
-#include "../config/diagnostics.hpp"
-#include "../config/toml_values.hpp"
+#include "hdisim/config/diagnostics.hpp"
+#include "hdisim/config/toml_values.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/plugin/suggest.hpp"
 

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "../config/diagnostics.hpp"
-#include "../config/section_validator.hpp"
-#include "../config/toml_values.hpp"
-#include "../study/toml_text.hpp"
+#include "hdisim/config/diagnostics.hpp"
+#include "hdisim/config/section_validator.hpp"
+#include "hdisim/config/toml_values.hpp"
+#include "hdisim/study/toml_text.hpp"
 #include "abs_file.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/assembly/slider_case.hpp"

@@ -28,13 +28,11 @@ std::string mode_id(std::string name) {
   return name;
 }
 
+// A state the commands would refuse (results/case_output.hpp, range_warnings) is a
+// failed evaluation, with the same words.
 void check_validity(const SliderCase& c, const BearingSolution& s, const SurfaceLoads& sl, const std::string& command) {
-  if (!c.contact && !(s.fh_min_m > 0))
-    throw std::runtime_error(command + ": the slider is in the disk (minimum spacing " + toml_number(s.fh_min_m) +
-                             " m) and the config has no contact model");
-  const std::vector<RangeNote> notes = range_notes(c, &s, sl);
-  if (const RangeNote* bad = first_invalid(notes))
-    throw std::runtime_error(command + ": the contact is past what its model is valid for: " + bad->line());
+  if (const InvalidState bad = invalid_solved_state(c, s, range_notes(c, &s, sl), command); !bad.message.empty())
+    throw std::runtime_error(bad.message);
 }
 
 }  // namespace

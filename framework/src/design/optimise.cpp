@@ -13,8 +13,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "../config/diagnostics.hpp"
-#include "../config/overrides.hpp"
+#include "hdisim/config/diagnostics.hpp"
+#include "hdisim/config/overrides.hpp"
 #include "abs_file.hpp"
 #include "hdisim/core/text_file.hpp"
 #include "hdisim/design/design.hpp"

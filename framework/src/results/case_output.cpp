@@ -132,19 +132,8 @@ std::vector<std::string> range_warnings(const SliderCase& c, const BearingSoluti
   const auto where = [&](double x, double y) {
     return io::Json().set("x_m", x).set("y_m", y).set("fh_min_m", s.fh_min_m).set("warnings", lines);
   };
-  if (!c.contact && !(s.fh_min_m > 0)) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "%s: the slider is in the disk: the spacing is %.4g nm at x = %.4f mm, y = %.4f mm, and without a "
-                  "contact model ([contact] model) the air bearing has no meaning at a spacing <= 0 (raise [attitude] "
-                  "fh_m or pitch_rad, or choose a [contact] model)",
-                  command.c_str(), s.fh_min_m * 1e9, s.fh_min_location_m[0] * 1e3, s.fh_min_location_m[1] * 1e3);
-    throw RunFailure("physically_invalid", buf, where(s.fh_min_location_m[0], s.fh_min_location_m[1]));
-  }
-  if (const RangeNote* bad = first_invalid(notes))
-    throw RunFailure("physically_invalid",
-                     command + ": the contact is past what its model is valid for: " + bad->line(),
-                     where(bad->range.x_m, bad->range.y_m));
+  if (const InvalidState bad = invalid_solved_state(c, s, notes, command); !bad.message.empty())
+    throw RunFailure("physically_invalid", bad.message, where(bad.x_m, bad.y_m));
   return lines;
 }
 

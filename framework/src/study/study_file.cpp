@@ -8,16 +8,16 @@
 #include <sstream>
 #include <string_view>
 
-#include "../config/diagnostics.hpp"
-#include "../config/section_validator.hpp"
-#include "../config/toml_values.hpp"
+#include "hdisim/config/diagnostics.hpp"
+#include "hdisim/config/section_validator.hpp"
+#include "hdisim/config/toml_values.hpp"
 #include "hdisim/config/schema.hpp"
 #include "hdisim/sections/run_schema.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/study/result_schema.hpp"
 #include "hdisim/study/study.hpp"
 #include "hdisim/text.hpp"
-#include "toml_text.hpp"
+#include "hdisim/study/toml_text.hpp"
 
 namespace hdisim::study {
 

@@ -1,4 +1,4 @@
-#include "toml_text.hpp"
+#include "hdisim/study/toml_text.hpp"
 
 #include <charconv>
 #include <cstdio>

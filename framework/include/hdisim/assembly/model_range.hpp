@@ -57,6 +57,18 @@ RigidProbe probe_rigid(SliderCase& c, const Attitude& a, double t_s);
 // The first note past a model's validity, or null.
 const RangeNote* first_invalid(const std::vector<RangeNote>& notes);
 
+// Why a state is no result: the slider in the disk without a contact model, or a
+// contact past its model's validity (a run's, dynamics/validity.hpp, adds the time).
+struct InvalidState {
+  std::string message;       // empty: the state is valid
+  double x_m = 0, y_m = 0;   // where
+  double spacing_m = 0;      // the least spacing of the mean surfaces
+};
+// A solved steady or fixed-attitude state (`notes` from range_notes of it); the
+// message starts with `command` ("steady: the slider is in the disk: ...").
+InvalidState invalid_solved_state(const SliderCase& c, const BearingSolution& s, const std::vector<RangeNote>& notes,
+                                  const std::string& command);
+
 // Warnings over many states (a run's steps): each (section, quantity) once, at its
 // worst, with the time it was seen.
 class RangeLog {

@@ -14,12 +14,7 @@
 
 namespace hdisim {
 
-struct InvalidState {
-  std::string message;       // empty: the state is valid
-  double x_m = 0, y_m = 0;   // where
-  double spacing_m = 0;      // the least spacing of the mean surfaces
-};
-
+// InvalidState: assembly/model_range.hpp.
 // `notes`: the state's range notes (range_notes); `started_from_steady` says what the
 // start offsets are relative to.
 InvalidState invalid_state(const SliderCase& c, const DynamicsOptions& o, const ForceRecord& r, double t_s,

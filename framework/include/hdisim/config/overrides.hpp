@@ -6,7 +6,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "diagnostics.hpp"
+#include "hdisim/config/diagnostics.hpp"
 
 namespace hdisim::config_detail {
 

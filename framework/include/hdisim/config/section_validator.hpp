@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "diagnostics.hpp"
+#include "hdisim/config/diagnostics.hpp"
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/params.hpp"
 
