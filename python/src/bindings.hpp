@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 
 #include "hdisim/config/run_config.hpp"
+#include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/plugin/registry.hpp"
 #include "hdisim/results/case_output.hpp"
 
@@ -51,8 +52,10 @@ class Case {
   const PluginRegistry& registry() const { return *registry_; }
   const std::filesystem::path& file() const { return file_; }
   const std::vector<std::string>& overrides() const { return overrides_; }
-  // Held while the registry is used: load_config adds [plugins] search_path to it.
-  std::mutex& registry_mutex() const { return *mutex_; }
+  // A solve's own case and run, built under the registry's lock (load_config adds
+  // [plugins] search_path to the registry, so it is not read while that happens).
+  SliderCase make_case(const RunConfig& config, CaseUse use = CaseUse::steady) const;
+  DynamicRun make_run(const RunConfig& config, const std::filesystem::path& dir, bool resume) const;
 
  private:
   std::filesystem::path file_;

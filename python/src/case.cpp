@@ -71,6 +71,16 @@ RunConfig Case::config(const std::vector<std::string>& extra) const {
   return load_config(run_schema(), file_, all, *registry_);
 }
 
+SliderCase Case::make_case(const RunConfig& config, CaseUse use) const {
+  const std::lock_guard<std::mutex> lock(*mutex_);
+  return hdisim::make_case(config, *registry_, use);
+}
+
+DynamicRun Case::make_run(const RunConfig& config, const std::filesystem::path& dir, bool resume) const {
+  const std::lock_guard<std::mutex> lock(*mutex_);
+  return hdisim::make_run(config, *registry_, dir, resume);
+}
+
 void bind_case(py::module_& m) {
   py::class_<Case> c(m, "_Case", "A loaded config and its plugins (hdisim.Case is its Python face).");
   c.def(py::init([](const std::filesystem::path& file, const py::dict& set,
@@ -91,10 +101,7 @@ void bind_case(py::module_& m) {
             {
               py::gil_scoped_release release;
               const RunConfig config = self.config(extra);
-              SliderCase sc = [&] {
-                const std::lock_guard<std::mutex> lock(self.registry_mutex());
-                return make_case(config, self.registry());
-              }();
+              SliderCase sc = self.make_case(config);
               solved = solve_pressure(sc);
               fields = fields_of(sc, solved.bearing);
             }
@@ -110,10 +117,7 @@ void bind_case(py::module_& m) {
             {
               py::gil_scoped_release release;
               const RunConfig config = self.config(extra);
-              SliderCase sc = [&] {
-                const std::lock_guard<std::mutex> lock(self.registry_mutex());
-                return make_case(config, self.registry());
-              }();
+              SliderCase sc = self.make_case(config);
               const SteadyResult r = solve_case_steady(sc, config);
               json = steady_result_json(r, sc, config, self.registry());
               fields = fields_of(sc, r.bearing);
@@ -129,10 +133,7 @@ void bind_case(py::module_& m) {
             {
               py::gil_scoped_release release;
               const RunConfig config = self.config(extra);
-              SliderCase sc = [&] {
-                const std::lock_guard<std::mutex> lock(self.registry_mutex());
-                return make_case(config, self.registry(), CaseUse::dynamic);
-              }();
+              SliderCase sc = self.make_case(config, CaseUse::dynamic);
               const ModesRun r = run_modes(sc, config);
               json = modes_json(r, sc);
             }

@@ -15,6 +15,7 @@
 #include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/dynamics/history.hpp"
 #include "hdisim/results/case_solutions.hpp"
+#include "hdisim/io/output_folder.hpp"
 
 namespace hdisim::python {
 
@@ -118,11 +119,10 @@ void bind_run(py::class_<Case>& c) {
         {
           py::gil_scoped_release release;
           const RunConfig config = self.config(extra);
-          std::filesystem::create_directories(output_dir);
-          DynamicRun run = [&] {
-            const std::lock_guard<std::mutex> lock(self.registry_mutex());
-            return make_run(config, self.registry(), output_dir, resume);
-          }();
+          // The CLI's check and words for a folder that cannot hold results.
+          if (const std::string problem = io::create_output_folder(output_dir); !problem.empty())
+            throw py::value_error("output_dir: " + problem);
+          DynamicRun run = self.make_run(config, output_dir, resume);
           run.setup.interrupt = stopper.flag();
           run.setup.on_step = [&](const StepperState& s, const ForceRecord& r) { stopper.on_step(s, r); };
           const DynamicRunResult r = run_dynamics(run.c, run.setup);

@@ -55,3 +55,15 @@ def test_failed_solve_raises_run_failure(hdisim_module):
         case.pressure(fh_m=-5e-9)
     assert info.value.cause == "physically_invalid"
     assert "in the disk" in str(info.value) and info.value.diagnostics["fh_min_m"] < 0
+
+
+def test_run_into_an_output_dir_that_is_a_file_is_a_value_error(hdisim_module, tmp_path):
+    # The CLI's words for the file in the way, before any solve, and nothing written.
+    taken = tmp_path / "taken"
+    taken.write_text("a file\n")
+    case = hdisim_module.load(CONFIG, set={"grid.nx": 33, "grid.ny": 33, "output.plots": False})
+    with pytest.raises(ValueError) as info:
+        case.run(t_end_s=2.5e-7, output_dir=str(taken / "run"))
+    assert str(info.value) == (f"output_dir: '{taken / 'run'}': its parent '{taken}' is a regular file; "
+                               "expected a folder for the results (it is created when missing)")
+    assert taken.read_text() == "a file\n"
