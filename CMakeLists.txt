@@ -49,6 +49,10 @@ find_library(AMD_LIBRARY amd REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 
 option(HDISIM_BUILD_TESTS "Build the test suite" ON)
+# Unity builds (docs/performance.md, "CI"): each framework system and each test folder
+# compiles as one translation unit, which halves the build. OFF for quicker rebuilds
+# of a single file while working on it.
+option(HDISIM_UNITY_BUILD "Compile each framework system and test folder as one unit" ON)
 include(tests/validation/cml_sample.cmake)  # HDISIM_CML_SAMPLE_DIR, for validation tests and benchmarks
 option(HDISIM_BUILD_BENCH "Build the benchmarks" ON)
 # libFuzzer targets (tests/fuzz, docs/fuzzing.md): clang only, a build of its own

@@ -41,6 +41,12 @@ foreach(system ${HDISIM_SYSTEMS})
     continue()
   endif()
   add_library(${lib} STATIC ${sources})
+  # A system's files compile as one translation unit (headers and templates once), so
+  # names at file scope differ within a system; not cli's, whose command files are
+  # each spec() + run() by the same names.
+  if(HDISIM_UNITY_BUILD AND NOT system STREQUAL cli)
+    set_target_properties(${lib} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_include_directories(${lib} SYSTEM PUBLIC ${SUITESPARSE_INCLUDE_DIR})
   target_link_libraries(${lib} PUBLIC ${HDISIM_DEPS_${system}})

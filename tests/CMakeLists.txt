@@ -23,6 +23,12 @@ foreach(dir ${HDISIM_TEST_DIRS})
   endif()
   set(target hdisim_test_${system})
   add_executable(${target} ${sources})
+  # A folder's files compile as one translation unit: Google Test's and the framework's
+  # headers, and their templates, once per folder instead of once per file. Names at
+  # file scope must therefore differ within a folder (shared helpers: *_support.hpp).
+  if(HDISIM_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
   if(DEFINED HDISIM_TEST_LIBS_${system})
     set(libs ${HDISIM_TEST_LIBS_${system}})
   elseif(system STREQUAL core)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,9 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "hdisim/io/hdf5_file.hpp"
+
 namespace cli_test {
 
 inline const std::filesystem::path kFixturePlugins = std::filesystem::path(HDISIM_TEST_PLUGIN_DIR) / "good";
+
+// The shipped main-job config.
+inline const std::string kFemtoConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
+
+// A folder of this test process, <tmp>/hdisim_<name>_<pid>, removed first (and
+// created again when `create`): a test's own scratch space.
+inline std::filesystem::path fresh_dir(const std::string& name, bool create = false) {
+  const auto d = std::filesystem::temp_directory_path() / ("hdisim_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  if (create) std::filesystem::create_directories(d);
+  return d;
+}
 
 struct Result {
   int exit_code = -1;
@@ -69,6 +84,11 @@ inline Result run(const std::vector<std::string>& args, const std::string& env =
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+// The step a run's checkpoint holds.
+inline long checkpoint_step(const std::filesystem::path& out) {
+  return long(hdisim::io::Hdf5Reader(out / "checkpoint.h5").integer_attribute("/", "step"));
 }
 
 }  // namespace cli_test

@@ -20,7 +20,7 @@ namespace hdisim {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = fs::path(HDISIM_SOURCE_DIR) / "tests" / "data" / "cml" / "femto_mtp";
+const fs::path kAgreementData = fs::path(HDISIM_SOURCE_DIR) / "tests" / "data" / "cml" / "femto_mtp";
 
 // A uniform line of about n nodes with every edge coordinate a node, its neighbours at
 // +-delta (a quarter of the uniform spacing) so that its control volume is centred on
@@ -52,8 +52,8 @@ struct Flight {
 Flight fly(const std::string& face_depth) {
   PluginRegistry reg;
   reg.scan(HDISIM_PLUGIN_DIR);
-  const CmlRailFile rail = read_cml_rail(kData / "Rail.dat");
-  const CmlImport imp = cml_to_config(read_cml_run(kData / "Run.dat"), rail, (kData / "Rail.dat").string());
+  const CmlRailFile rail = read_cml_rail(kAgreementData / "Rail.dat");
+  const CmlImport imp = cml_to_config(read_cml_run(kAgreementData / "Run.dat"), rail, (kAgreementData / "Rail.dat").string());
   const RunConfig cfg = load_config_text(run_schema(), imp.toml, "femto_mtp.toml", {"solver.face_depth=" + face_depth}, reg);
   SliderCase c = make_case(cfg, reg);
   std::vector<double> ex, ey;  // every rail vertex: the MTP's rails are rectangles along x and y

@@ -22,14 +22,7 @@ namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
 
-const fs::path kData = fs::path(HDISIM_SOURCE_DIR) / "tests" / "data" / "cml";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hdisim_cml_exchange_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+const fs::path kExchangeData = fs::path(HDISIM_SOURCE_DIR) / "tests" / "data" / "cml";
 
 PluginRegistry registry() {
   PluginRegistry r;
@@ -39,12 +32,12 @@ PluginRegistry registry() {
 
 // The test data of the exporter is what the exporter writes today.
 TEST(CmlExport, TestDataIsAFreshExportOfItsConfig) {
-  const fs::path out = fresh_dir("fresh");
-  const auto r = run({"export", "cml", (kData / "femto_mtp_fk.toml").string(), "-o", out.string()});
+  const fs::path out = cli_test::fresh_dir("cml_exchange_fresh", true);
+  const auto r = run({"export", "cml", (kExchangeData / "femto_mtp_fk.toml").string(), "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(out / "Rail.dat"), slurp(kData / "femto_mtp" / "Rail.dat"))
+  EXPECT_EQ(slurp(out / "Rail.dat"), slurp(kExchangeData / "femto_mtp" / "Rail.dat"))
       << "regenerate tests/data/cml/femto_mtp (tests/data/cml/femto_mtp_fk.toml says how)";
-  EXPECT_EQ(slurp(out / "Run.dat"), slurp(kData / "femto_mtp" / "Run.dat"));
+  EXPECT_EQ(slurp(out / "Run.dat"), slurp(kExchangeData / "femto_mtp" / "Run.dat"));
   EXPECT_NE(r.err.find("note: [shear] mean_free_path = \"local\""), std::string::npos) << r.err;
 }
 
@@ -70,7 +63,7 @@ std::map<std::string, std::string> flat(const toml::table& t) {
 void round_trip(const fs::path& run_file, const fs::path& rail_file) {
   SCOPED_TRACE(run_file.string());
   PluginRegistry reg = registry();
-  const fs::path dir = fresh_dir("round_trip");
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_round_trip", true);
   const CmlImport first = cml_to_config(read_cml_run(run_file), read_cml_rail(rail_file), rail_file.string());
   const RunConfig cfg = test::imported_config(first, dir / "first.toml", reg);
   const CmlExport e = cml_from_config(cfg, reg);
@@ -99,15 +92,15 @@ void round_trip(const fs::path& run_file, const fs::path& rail_file) {
 }
 
 TEST(CmlExport, ImportExportImportKeepsEveryValue) {
-  round_trip(kData / "femto_mtp" / "Run.dat", kData / "femto_mtp" / "Rail.dat");
-  round_trip(kData / "features" / "Run.dat", kData / "features" / "Rail.dat");
-  round_trip(kData / "legacy" / "Run.dat", kData / "features" / "Rail.dat");
+  round_trip(kExchangeData / "femto_mtp" / "Run.dat", kExchangeData / "femto_mtp" / "Rail.dat");
+  round_trip(kExchangeData / "features" / "Run.dat", kExchangeData / "features" / "Rail.dat");
+  round_trip(kExchangeData / "legacy" / "Run.dat", kExchangeData / "features" / "Rail.dat");
 }
 
 // The run values as CML reads them back: units converted, y bands from the ID edge.
 TEST(CmlExport, RunValuesInCmlsUnits) {
   PluginRegistry reg = registry();
-  const RunConfig cfg = load_config(run_schema(), kData / "femto_mtp_fk.toml", {}, reg);
+  const RunConfig cfg = load_config(run_schema(), kExchangeData / "femto_mtp_fk.toml", {}, reg);
   const CmlExport e = cml_from_config(cfg, reg);
   const CmlRun back = parse_cml_run(write_cml_run(e.run), "Run.dat");
   EXPECT_DOUBLE_EQ(back.f0_kg, 0.0147 / 9.81);
@@ -126,7 +119,7 @@ TEST(CmlExport, RunValuesInCmlsUnits) {
 }
 
 TEST(CmlExport, RefusesWhatCmlCannotExpressAtTheConfigLine) {
-  const fs::path out = fresh_dir("refused");
+  const fs::path out = cli_test::fresh_dir("cml_exchange_refused", true);
   auto r = run({"export", "cml", (fs::path(HDISIM_SOURCE_DIR) / "configs" / "femto_mtp.toml").string(), "-o",
                 out.string()});
   EXPECT_EQ(r.exit_code, 1);
@@ -153,14 +146,14 @@ TEST(CmlExport, RefusesWhatCmlCannotExpressAtTheConfigLine) {
   fs::remove(out / "Run.dat");
   fs::remove(out / "Rail.dat");
   EXPECT_FALSE(fs::exists(out / "Run.dat"));
-  r = run({"export", "cml", (kData / "femto_mtp_fk.toml").string(), "--set", "slip.table=fit1990", "-o",
+  r = run({"export", "cml", (kExchangeData / "femto_mtp_fk.toml").string(), "--set", "slip.table=fit1990", "-o",
            out.string()});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("[slip] table: CML Air's files cannot express this: CML Air interpolates a table of the exact "
                        "Fukui-Kaneko solution: expected \"exact\", got \"fit1990\""),
             std::string::npos)
       << r.err;
-  r = run({"export", "cml", (kData / "femto_mtp_fk.toml").string(), "--set", "grid.nx=300", "-o", out.string()});
+  r = run({"export", "cml", (kExchangeData / "femto_mtp_fk.toml").string(), "--set", "grid.nx=300", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("note: [grid] nx = 300: CML Air rounds it to 16k + 1 nodes (at least 33) and runs 305"),
             std::string::npos)
@@ -168,9 +161,9 @@ TEST(CmlExport, RefusesWhatCmlCannotExpressAtTheConfigLine) {
 }
 
 TEST(CmlExport, NeverWritesOverItsInputsAndNeedsForceForExistingFiles) {
-  const fs::path dir = fresh_dir("protect");
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_protect", true);
   // A config whose ABS is DIR/Rail.dat: exporting into DIR would overwrite it.
-  fs::copy_file(kData / "features" / "Rail.dat", dir / "Rail.dat");
+  fs::copy_file(kExchangeData / "features" / "Rail.dat", dir / "Rail.dat");
   std::string cfg = "[slider]\nlength_m = 1e-3\nwidth_m = 0.8e-3\nabs = \"Rail.dat\"\n";
   std::ofstream(dir / "case.toml") << cfg;
   auto r = run({"export", "cml", (dir / "case.toml").string(), "-o", dir.string(), "--force"});
@@ -187,10 +180,10 @@ TEST(CmlExport, NeverWritesOverItsInputsAndNeedsForceForExistingFiles) {
 }
 
 TEST(CmlImport, WritesAConfigTheCheckerTakesNamingTheRailFileRelatively) {
-  const fs::path dir = fresh_dir("import");
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_import", true);
   const fs::path config = dir / "sub" / "mtp.toml";
   fs::create_directories(config.parent_path());
-  auto r = run({"import", "cml", (kData / "femto_mtp" / "Run.dat").string(), (kData / "femto_mtp" / "Rail.dat").string(),
+  auto r = run({"import", "cml", (kExchangeData / "femto_mtp" / "Run.dat").string(), (kExchangeData / "femto_mtp" / "Rail.dat").string(),
                 "-o", config.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(0 warnings)"), std::string::npos) << r.out;
@@ -205,15 +198,15 @@ TEST(CmlImport, WritesAConfigTheCheckerTakesNamingTheRailFileRelatively) {
 // The importer checks what it writes as `check` would, and reports a refused value at
 // the line of the CML file that holds it.
 TEST(CmlImport, RefusedValuesAreReportedAtTheirCmlLine) {
-  const fs::path dir = fresh_dir("refused_import");
-  const std::string good = slurp(kData / "femto_mtp" / "Run.dat");
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_refused_import", true);
+  const std::string good = slurp(kExchangeData / "femto_mtp" / "Run.dat");
   const auto bad_run = [&](int line, const std::string& with) {
     std::string text = good;
     std::size_t start = 0;
     for (int k = 1; k < line; ++k) start = text.find('\n', start) + 1;
     text.replace(start, text.find('\n', start) - start, with);
     std::ofstream(dir / "Run.dat") << text;
-    return run({"import", "cml", (dir / "Run.dat").string(), (kData / "femto_mtp" / "Rail.dat").string(), "-o",
+    return run({"import", "cml", (dir / "Run.dat").string(), (kExchangeData / "femto_mtp" / "Rail.dat").string(), "-o",
                 (dir / "out.toml").string(), "--force"});
   };
   auto r = bad_run(17, "-1e+04");
@@ -241,9 +234,9 @@ TEST(CmlImport, RefusedValuesAreReportedAtTheirCmlLine) {
 }
 
 TEST(CmlImport, NeverWritesOverItsInputsAndNeedsForceForAnExistingConfig) {
-  const fs::path dir = fresh_dir("protect_import");
-  fs::copy_file(kData / "femto_mtp" / "Run.dat", dir / "Run.dat");
-  fs::copy_file(kData / "femto_mtp" / "Rail.dat", dir / "Rail.dat");
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_protect_import", true);
+  fs::copy_file(kExchangeData / "femto_mtp" / "Run.dat", dir / "Run.dat");
+  fs::copy_file(kExchangeData / "femto_mtp" / "Rail.dat", dir / "Rail.dat");
   const std::string run_file = (dir / "Run.dat").string(), rail_file = (dir / "Rail.dat").string();
   const std::string rail_before = slurp(dir / "Rail.dat");
   for (const std::string& target : {rail_file, run_file, (dir / "." / "Rail.dat").string()}) {
@@ -267,9 +260,9 @@ TEST(CmlImport, NeverWritesOverItsInputsAndNeedsForceForAnExistingConfig) {
 // The contact, adhesion and friction plugins come from another part of the project;
 // without them the import still writes those sections, and says it could not check them.
 TEST(CmlImport, NewPhysicsSectionsAreWrittenAndCheckedWhenTheirPluginsExist) {
-  const fs::path dir = fresh_dir("physics");
-  const auto r = run({"import", "cml", (kData / "features" / "Run.dat").string(),
-                      (kData / "features" / "Rail.dat").string(), "-o", (dir / "f.toml").string()});
+  const fs::path dir = cli_test::fresh_dir("cml_exchange_physics", true);
+  const auto r = run({"import", "cml", (kExchangeData / "features" / "Run.dat").string(),
+                      (kExchangeData / "features" / "Rail.dat").string(), "-o", (dir / "f.toml").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const toml::table t = toml::parse_file((dir / "f.toml").string());
   EXPECT_EQ(t["contact"]["model"].value<std::string>().value_or(""), "chang_etsion_bogy");

@@ -30,30 +30,25 @@ namespace {
 namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
+using cli_test::checkpoint_step;
 
 // cli_test::write_run_config's case (1000 steps of 0.1 us) with a checkpoint at every
 // restart point (every 100 steps).
-fs::path write_config(const fs::path& dir) { return cli_test::write_run_config(dir, 1e-4, 1e-6); }
+fs::path write_fault_config(const fs::path& dir) { return cli_test::write_run_config(dir, 1e-4, 1e-6); }
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hdisim_fault_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-struct Reference {
-  fs::path dir = fresh("reference");
+struct FaultReference {
+  fs::path dir = cli_test::fresh_dir("fault_test_reference");
   hdisim::HistoryTable history;
-  Reference() {
-    const auto r = run({"run", write_config(dir).string(), "-o", (dir / "out").string()});
+  FaultReference() {
+    const auto r = run({"run", write_fault_config(dir).string(), "-o", (dir / "out").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     history = hdisim::read_history(dir / "out" / "history.csv");
   }
-  ~Reference() { fs::remove_all(dir); }
+  ~FaultReference() { fs::remove_all(dir); }
 };
 
-const Reference& reference() {
-  static const Reference ref;
+const FaultReference& fault_reference() {
+  static const FaultReference ref;
   return ref;
 }
 
@@ -64,7 +59,7 @@ void expect_completed_as_reference(const fs::path& out, bool restart_point) {
   const auto s = hdisim::io::read_json(out / "summary.json");
   EXPECT_TRUE(s["completed"].get<bool>());
   const auto h = hdisim::read_history(out / "history.csv");
-  const auto& ref = reference().history;
+  const auto& ref = fault_reference().history;
   ASSERT_EQ(h.rows(), ref.rows());
   const double k = restart_point ? 1.0 : 10.0;
   for (const auto& [col, bound] : std::vector<std::pair<std::string, double>>{
@@ -73,10 +68,6 @@ void expect_completed_as_reference(const fs::path& out, bool restart_point) {
     for (std::size_t i = 0; i < h.rows(); ++i) worst = std::max(worst, std::abs(h.column(col)[i] - ref.column(col)[i]));
     EXPECT_LT(worst, k * bound) << col;
   }
-}
-
-long checkpoint_step(const fs::path& out) {
-  return long(hdisim::io::Hdf5Reader(out / "checkpoint.h5").integer_attribute("/", "step"));
 }
 
 std::vector<std::string> temporaries(const fs::path& out) {
@@ -153,7 +144,7 @@ class CheckpointWatch {
 };
 
 TEST(Faults, ADiskFullWhileWritingTheHistoryKeepsTheLastCheckpoint) {
-  const fs::path dir = fresh("history_full"), cfg = write_config(dir), out = dir / "out";
+  const fs::path dir = cli_test::fresh_dir("fault_test_history_full"), cfg = write_fault_config(dir), out = dir / "out";
   // About half the history (267 kB, about 266 bytes a row; the checkpoint of 41^2,
   // 59 kB, fits): the write of row 489 fails, the checkpoint is step 400's.
   const rlim_t limit = 130'000;
@@ -181,7 +172,7 @@ TEST(Faults, ADiskFullWhileWritingTheHistoryKeepsTheLastCheckpoint) {
 }
 
 TEST(Faults, ADiskFullWhileWritingACheckpointKeepsTheOneBefore) {
-  const fs::path dir = fresh("checkpoint_full"), cfg = write_config(dir), out = dir / "out";
+  const fs::path dir = cli_test::fresh_dir("fault_test_checkpoint_full"), cfg = write_fault_config(dir), out = dir / "out";
   // A history row every 100 steps: the history stays a few kB, below a limit the
   // checkpoint (59 kB on 41^2) is above. Half the run, then its continuation with
   // room for the history but not a checkpoint: the first checkpoint it writes fails.
@@ -208,7 +199,7 @@ TEST(Faults, ADiskFullWhileWritingACheckpointKeepsTheOneBefore) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Every 100th row of the uninterrupted run, as that run has them.
   const auto h = hdisim::read_history(out / "history.csv");
-  const auto& ref = reference().history;
+  const auto& ref = fault_reference().history;
   ASSERT_EQ(h.rows(), 11u);
   for (std::size_t i = 0; i < h.rows(); ++i) {
     EXPECT_LT(std::abs(h.column("z_m")[i] - ref.column("z_m")[100 * i]), 1e-14) << i;
@@ -222,7 +213,7 @@ TEST(Faults, ADiskFullWhileWritingACheckpointKeepsTheOneBefore) {
 // a checkpoint there, and a resume completes the run.
 TEST(Faults, ASignalDuringACheckpointWriteLetsItFinish) {
   for (const int sig : {SIGTERM, SIGINT}) {
-    const fs::path dir = fresh("signal_" + std::to_string(sig)), cfg = write_config(dir), out = dir / "out";
+    const fs::path dir = cli_test::fresh_dir("fault_test_signal_" + std::to_string(sig)), cfg = write_fault_config(dir), out = dir / "out";
     CheckpointWatch watch(out);
     const pid_t pid = start({"run", cfg.string(), "-o", out.string()}, out);
     ASSERT_TRUE(watch.next(60));  // the checkpoint at the start
@@ -250,7 +241,7 @@ TEST(Faults, ASignalDuringACheckpointWriteLetsItFinish) {
 // and the resume completes the run.
 TEST(Faults, ASecondSignalDuringTheLastCheckpointWriteLosesNothing) {
   for (const int sig : {SIGTERM, SIGINT}) {
-    const fs::path dir = fresh("signal2_" + std::to_string(sig)), cfg = write_config(dir), out = dir / "out";
+    const fs::path dir = cli_test::fresh_dir("fault_test_signal2_" + std::to_string(sig)), cfg = write_fault_config(dir), out = dir / "out";
     CheckpointWatch watch(out);
     const pid_t pid = start({"run", cfg.string(), "-o", out.string()}, out);
     ASSERT_TRUE(watch.next(60));  // the checkpoint at the start
@@ -279,7 +270,7 @@ TEST(Faults, ASecondSignalDuringTheLastCheckpointWriteLosesNothing) {
 // history.csv and checkpoint.h5 are written in place as a run goes: a second run into
 // the folder is refused while the first holds it, and the first completes untouched.
 TEST(Faults, TwoRunsIntoOneFolderAtOnce) {
-  const fs::path dir = fresh("two_runs"), cfg = write_config(dir), out = dir / "out";
+  const fs::path dir = cli_test::fresh_dir("fault_test_two_runs"), cfg = write_fault_config(dir), out = dir / "out";
   CheckpointWatch watch(out);
   const pid_t first = start({"run", cfg.string(), "-o", out.string()}, out);
   ASSERT_TRUE(watch.next(60));

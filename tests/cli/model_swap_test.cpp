@@ -16,8 +16,6 @@ namespace {
 
 using cli_test::run;
 
-const std::string kConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
-
 // kind -> names, from the listing's header lines "KIND NAME VERSION".
 std::map<std::string, std::set<std::string>> listed_plugins() {
   const auto r = run({"plugins"});
@@ -44,7 +42,7 @@ TEST(ModelSwap, EveryBuiltInModelIsOneSetAwayFromTheShippedConfig) {
     if (!section.default_model) names.insert("none");
     for (const auto& name : names) {
       const std::string set = section.kind + ".model=" + name;
-      const auto r = run({"check", kConfig, "--set", set});
+      const auto r = run({"check", cli_test::kFemtoConfig, "--set", set});
       EXPECT_EQ(r.exit_code, 0) << "--set " << set << ":\n" << r.err;
       EXPECT_EQ(r.err, "") << "--set " << set;  // no warning about any model's table
       const std::string chosen = " " + section.kind + "=" + (name == "none" ? "off" : name);

@@ -16,28 +16,20 @@ namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
 
-const std::string kConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
-
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("hdisim_modes_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
 // Out of contact, 1.5 g, 65 x 65: a second or two.
-const std::vector<std::string> kCoarse = {"--set", "grid.nx=65",          "--set", "grid.ny=65",
+const std::vector<std::string> kModesCoarse = {"--set", "grid.nx=65",          "--set", "grid.ny=65",
                                           "--set", "contact.model=none",  "--set", "adhesion.model=none",
                                           "--set", "friction.model=none", "--set", "suspension.preload_N=0.0147"};
 
-std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
-  a.insert(a.end(), kCoarse.begin(), kCoarse.end());
+std::vector<std::string> modes_args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
+  a.insert(a.end(), kModesCoarse.begin(), kModesCoarse.end());
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
 
 TEST(ModesCommand, WritesModesFilmCoefficientsAndPlotsAndPrintsTheTable) {
-  const auto dir = fresh_dir("ok");
-  const auto r = run(args({"modes", kConfig, "-o", dir.string()}));
+  const auto dir = cli_test::fresh_dir("modes_test_ok");
+  const auto r = run(modes_args({"modes", cli_test::kFemtoConfig, "-o", dir.string()}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("first pitch"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("roll"), std::string::npos) << r.out;
@@ -75,8 +67,8 @@ TEST(ModesCommand, WritesModesFilmCoefficientsAndPlotsAndPrintsTheTable) {
 }
 
 TEST(ModesCommand, LinearisesAboutTheAttitudeWhenAsked) {
-  const auto dir = fresh_dir("attitude");
-  const auto r = run(args({"modes", kConfig, "-o", dir.string(), "--at", "attitude", "--set", "output.plots=false",
+  const auto dir = cli_test::fresh_dir("modes_test_attitude");
+  const auto r = run(modes_args({"modes", cli_test::kFemtoConfig, "-o", dir.string(), "--at", "attitude", "--set", "output.plots=false",
                            "--set", "modes.dofs=z,pitch,roll"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir / "modes.json"));
@@ -87,18 +79,18 @@ TEST(ModesCommand, LinearisesAboutTheAttitudeWhenAsked) {
 }
 
 TEST(ModesCommand, RefusesABadDofListAndABandTheWrongWayRound) {
-  const auto dir = fresh_dir("bad");
-  auto r = run(args({"modes", kConfig, "-o", dir.string(), "--set", "modes.dofs=z,heave"}));
+  const auto dir = cli_test::fresh_dir("modes_test_bad");
+  auto r = run(modes_args({"modes", cli_test::kFemtoConfig, "-o", dir.string(), "--set", "modes.dofs=z,heave"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--set modes.dofs=z,heave: error: [modes] dofs: unknown degree of freedom 'heave'; valid: z, "
                        "pitch, roll, x, y, yaw"),
             std::string::npos)
       << r.err;
-  r = run(args({"modes", kConfig, "-o", dir.string(), "--set", "modes.f_max_Hz=100.0"}));
+  r = run(modes_args({"modes", cli_test::kFemtoConfig, "-o", dir.string(), "--set", "modes.f_max_Hz=100.0"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("[modes] f_max_Hz: expected more than f_min_Hz (1000 Hz), got 100 Hz"), std::string::npos)
       << r.err;
-  r = run(args({"modes", kConfig, "-o", dir.string(), "--at", "rest"}));
+  r = run(modes_args({"modes", cli_test::kFemtoConfig, "-o", dir.string(), "--at", "rest"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("steady, attitude"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "modes.json"));

@@ -27,12 +27,6 @@ using hdisim::RunFailure;
 using cli_test::run;
 using cli_test::slurp;
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("hdisim_result_dir_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
 void touch(const fs::path& p, const std::string& text = "x\n") { std::ofstream(p) << text; }
 
 std::set<std::string> names_in(const fs::path& dir) {
@@ -54,7 +48,7 @@ int stage(ResultDir& r, const std::vector<std::string>& files, const std::functi
 // the same folder does not take the first one's staged files; a staging folder whose
 // process no longer exists (a killed run) is removed by the next run of the command.
 TEST(ResultDir, StagingIsPerProcessAndKilledRunsAreCleanedUp) {
-  const auto dir = fresh_dir("staging");
+  const auto dir = cli_test::fresh_dir("result_dir_test_staging");
   fs::create_directories(dir);
   const pid_t dead = ::fork();
   if (dead == 0) ::_exit(0);
@@ -79,7 +73,7 @@ TEST(ResultDir, StagingIsPerProcessAndKilledRunsAreCleanedUp) {
 }
 
 TEST(ResultDir, SuccessPublishesTheStagedFilesAndNothingElse) {
-  const auto dir = fresh_dir("success");
+  const auto dir = cli_test::fresh_dir("result_dir_test_success");
   {
     ResultDir r(dir / "nested", "frob", "-o x");
     EXPECT_TRUE(fs::is_directory(r.staging()));
@@ -93,7 +87,7 @@ TEST(ResultDir, SuccessPublishesTheStagedFilesAndNothingElse) {
 }
 
 TEST(ResultDir, FailureLeavesTheReportAndDiagnosticsAndRemovesTheEarlierResults) {
-  const auto dir = fresh_dir("failure");
+  const auto dir = cli_test::fresh_dir("result_dir_test_failure");
   fs::create_directories(dir);
   touch(dir / "notes.txt");       // the user's, not hdisim's
   touch(dir / "frob_notes.txt");  // even with the command's prefix
@@ -136,7 +130,7 @@ TEST(ResultDir, FailureLeavesTheReportAndDiagnosticsAndRemovesTheEarlierResults)
 }
 
 TEST(ResultDir, ExceptionTypesKeepTheirKindAndCause) {
-  const auto dir = fresh_dir("kinds");
+  const auto dir = cli_test::fresh_dir("result_dir_test_kinds");
   ResultDir r(dir, "frob", "-o x");
   EXPECT_THROW(stage(r, {}, [] { throw hdisim::ConvergenceError("Reynolds: stuck", {1.0, 0.5, std::nan("")}); }),
                std::runtime_error);
@@ -157,7 +151,7 @@ TEST(ResultDir, ExceptionTypesKeepTheirKindAndCause) {
 }
 
 TEST(ResultDir, RefusesAnOutputPathThatIsNotAFolder) {
-  const auto dir = fresh_dir("file");
+  const auto dir = cli_test::fresh_dir("result_dir_test_file");
   fs::create_directories(dir);
   touch(dir / "taken");
   try {
@@ -183,20 +177,19 @@ TEST(ResultDir, RefusesAnOutputPathThatIsNotAFolder) {
 }
 
 // End to end through the real commands.
-const std::string kConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
-const std::vector<std::string> kCoarse = {"--set", "grid.nx=65", "--set", "grid.ny=49", "--set", "output.plots=false"};
+const std::vector<std::string> kResultCoarse = {"--set", "grid.nx=65", "--set", "grid.ny=49", "--set", "output.plots=false"};
 
-std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
-  a.insert(a.end(), kCoarse.begin(), kCoarse.end());
+std::vector<std::string> result_args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
+  a.insert(a.end(), kResultCoarse.begin(), kResultCoarse.end());
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
 
 TEST(ResultDirCommands, FailedPressureRemovesTheEarlierResultAndReportsTheCause) {
-  const auto dir = fresh_dir("pressure");
-  ASSERT_EQ(run(args({"pressure", kConfig, "-o", dir.string()})).exit_code, 0);
+  const auto dir = cli_test::fresh_dir("result_dir_test_pressure");
+  ASSERT_EQ(run(result_args({"pressure", cli_test::kFemtoConfig, "-o", dir.string()})).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "pressure.json"));
-  const auto r = run(args({"pressure", kConfig, "-o", dir.string()},
+  const auto r = run(result_args({"pressure", cli_test::kFemtoConfig, "-o", dir.string()},
                           {"--set", "solver.max_iterations=1", "--set", "solver.grid_sequencing=false"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("\n  failure report: " + (dir / "pressure_failure.json").string() + "\n"), std::string::npos)
@@ -205,16 +198,16 @@ TEST(ResultDirCommands, FailedPressureRemovesTheEarlierResultAndReportsTheCause)
   EXPECT_EQ(names_in(dir), (std::set<std::string>{".hdisim_pressure_files", "pressure_failure.json"}));
   const std::string report = slurp(dir / "pressure_failure.json");
   EXPECT_NE(report.find("\"cause\": \"reynolds_not_converged\""), std::string::npos) << report;
-  EXPECT_NE(report.find("\"config\": \"" + kConfig + "\""), std::string::npos) << report;
+  EXPECT_NE(report.find("\"config\": \"" + cli_test::kFemtoConfig + "\""), std::string::npos) << report;
   EXPECT_NE(report.find("\"residual_history\": ["), std::string::npos) << report;
   fs::remove_all(dir);
 }
 
 TEST(ResultDirCommands, SteadyThatDoesNotConvergeLeavesItsHistoryAndNoResult) {
-  const auto dir = fresh_dir("steady");
+  const auto dir = cli_test::fresh_dir("result_dir_test_steady");
   fs::create_directories(dir);
   touch(dir / "notes.txt");
-  const auto r = run(args({"steady", kConfig, "-o", dir.string()}, {"--set", "steady.max_iterations=1"}));
+  const auto r = run(result_args({"steady", cli_test::kFemtoConfig, "-o", dir.string()}, {"--set", "steady.max_iterations=1"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("steady attitude did not converge in 1 attitude iterations"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
@@ -230,10 +223,10 @@ TEST(ResultDirCommands, SteadyThatDoesNotConvergeLeavesItsHistoryAndNoResult) {
 }
 
 TEST(ResultDirCommands, FailedGeometryRemovesTheEarlierMap) {
-  const auto dir = fresh_dir("geometry");
-  ASSERT_EQ(run(args({"geometry", kConfig, "-o", dir.string()})).exit_code, 0);
+  const auto dir = cli_test::fresh_dir("result_dir_test_geometry");
+  ASSERT_EQ(run(result_args({"geometry", cli_test::kFemtoConfig, "-o", dir.string()})).exit_code, 0);
   ASSERT_TRUE(fs::exists(dir / "geometry.csv"));
-  const auto r = run(args({"geometry", kConfig, "-o", dir.string()}, {"--set", "slider.length_m=1e-3"}));
+  const auto r = run(result_args({"geometry", cli_test::kFemtoConfig, "-o", dir.string()}, {"--set", "slider.length_m=1e-3"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(names_in(dir), (std::set<std::string>{".hdisim_geometry_files", "geometry_failure.json"}));
   EXPECT_NE(slurp(dir / "geometry_failure.json").find("\"cause\": \"geometry\""), std::string::npos);
@@ -244,9 +237,9 @@ TEST(ResultDirCommands, FailedGeometryRemovesTheEarlierMap) {
 // (-o, --set output.dir, the file's [output] dir), names the cause and the message,
 // and the results of the earlier run stay (nothing ran that could replace them).
 TEST(ResultDirCommands, AConfigErrorLeavesAReportAndKeepsTheEarlierResults) {
-  const auto dir = fresh_dir("config_error");
-  ASSERT_EQ(run(args({"geometry", kConfig, "-o", dir.string()})).exit_code, 0);
-  auto r = run(args({"geometry", kConfig, "-o", dir.string()}, {"--set", "grid.nx=3"}));
+  const auto dir = cli_test::fresh_dir("result_dir_test_config_error");
+  ASSERT_EQ(run(result_args({"geometry", cli_test::kFemtoConfig, "-o", dir.string()})).exit_code, 0);
+  auto r = run(result_args({"geometry", cli_test::kFemtoConfig, "-o", dir.string()}, {"--set", "grid.nx=3"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "--set grid.nx=3: error: [grid] nx: expected a value >= 5, got 3\n  failure report: " +
                        (dir / "geometry_failure.json").string() + "\n");
@@ -254,14 +247,14 @@ TEST(ResultDirCommands, AConfigErrorLeavesAReportAndKeepsTheEarlierResults) {
   const auto report = hdisim::io::read_json(dir / "geometry_failure.json");
   EXPECT_EQ(report["cause"].get<std::string>(), "config");
   EXPECT_EQ(report["message"].get<std::string>(), "--set grid.nx=3: error: [grid] nx: expected a value >= 5, got 3");
-  EXPECT_EQ(report["config"].get<std::string>(), kConfig);
+  EXPECT_EQ(report["config"].get<std::string>(), cli_test::kFemtoConfig);
   // The next good run takes the report away.
-  ASSERT_EQ(run(args({"geometry", kConfig, "-o", dir.string()})).exit_code, 0);
+  ASSERT_EQ(run(result_args({"geometry", cli_test::kFemtoConfig, "-o", dir.string()})).exit_code, 0);
   EXPECT_FALSE(fs::exists(dir / "geometry_failure.json"));
 
   // Without -o: the folder the overrides or the file name.
   const auto set_dir = dir / "by_set", file_dir = dir / "by_file";
-  r = run({"steady", kConfig, "--set", "output.dir=\"" + set_dir.string() + "\"", "--set", "slip.modle=x"});
+  r = run({"steady", cli_test::kFemtoConfig, "--set", "output.dir=\"" + set_dir.string() + "\"", "--set", "slip.modle=x"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(fs::exists(set_dir / "steady_failure.json")) << r.err;
   fs::create_directories(dir);
@@ -276,7 +269,7 @@ TEST(ResultDirCommands, AConfigErrorLeavesAReportAndKeepsTheEarlierResults) {
 // Without [output] dir each command writes into out/<config name>/<command>: steady
 // and run of one config keep apart, and `hdisim compare` takes the steady folders.
 TEST(ResultDirCommands, EachCommandHasItsOwnDefaultFolder) {
-  const auto dir = fresh_dir("default_folders");
+  const auto dir = cli_test::fresh_dir("result_dir_test_default_folders");
   fs::create_directories(dir);
   const auto cfg = dir / "pad.toml";
   std::ofstream(cfg) << "[slider]\nabs = \"" << HDISIM_SOURCE_DIR << "/configs/abs/femto_mtp_100um.toml\"\n"

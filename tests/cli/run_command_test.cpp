@@ -24,16 +24,11 @@ namespace {
 namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
+using cli_test::checkpoint_step;
 
 // cli_test::write_run_config's case, 1000 steps of 0.1 us by default.
-fs::path write_config(const fs::path& dir, double t_end_s, const std::string& extra = "") {
+fs::path write_resume_config(const fs::path& dir, double t_end_s, const std::string& extra = "") {
   return cli_test::write_run_config(dir, t_end_s, 0.2, extra);
-}
-
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hdisim_run_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
 }
 
 // Largest difference of the state columns between two histories over their common rows.
@@ -46,10 +41,10 @@ double worst_difference(const hdisim::HistoryTable& a, const hdisim::HistoryTabl
 }
 
 struct Reference {
-  fs::path dir = fresh("reference");
+  fs::path dir = cli_test::fresh_dir("run_test_reference");
   hdisim::HistoryTable history;
   Reference() {
-    const fs::path cfg = write_config(dir, 1e-4);
+    const fs::path cfg = write_resume_config(dir, 1e-4);
     const auto r = run({"run", cfg.string(), "-o", (dir / "out").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     history = hdisim::read_history(dir / "out" / "history.csv");
@@ -116,11 +111,11 @@ TEST(RunCommand, WritesItsHistorySpectraAndSummary) {
 }
 
 TEST(RunCommand, ResumeContinuesAsTheUninterruptedRun) {
-  const fs::path dir = fresh("resume");
-  const fs::path half = write_config(dir, 5e-5);
+  const fs::path dir = cli_test::fresh_dir("run_test_resume");
+  const fs::path half = write_resume_config(dir, 5e-5);
   ASSERT_EQ(run({"run", half.string(), "-o", (dir / "out").string()}).exit_code, 0);
   EXPECT_EQ(hdisim::read_history(dir / "out" / "history.csv").rows(), 501u);
-  const fs::path full = write_config(dir, 1e-4);
+  const fs::path full = write_resume_config(dir, 1e-4);
   const auto r = run({"run", full.string(), "-o", (dir / "out").string(), "--resume"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_history(hdisim::read_history(dir / "out" / "history.csv"));
@@ -164,9 +159,6 @@ int run_and_signal(const fs::path& cfg, const fs::path& out, int sig, const std:
   return status;
 }
 
-// The step the checkpoint holds and the time of the interrupted run's summary.
-long checkpoint_step(const fs::path& out) { return long(hdisim::io::Hdf5Reader(out / "checkpoint.h5").integer_attribute("/", "step")); }
-
 // What the interrupted run printed to continue with: the text between the backticks.
 std::string continue_with(const fs::path& out) {
   const std::string printed = slurp(out.string() + ".stdout");
@@ -181,8 +173,8 @@ std::string continue_with(const fs::path& out) {
 // and typed as printed it continues the run as if it had never stopped. Without them
 // the resume fails on the grid, and keeps the interrupted run's results.
 TEST(RunCommand, CtrlCWritesACheckpointAndItsHintResumes) {
-  const fs::path dir = fresh("sigint");
-  fs::path cfg = write_config(dir, 1e-4);
+  const fs::path dir = cli_test::fresh_dir("run_test_sigint");
+  fs::path cfg = write_resume_config(dir, 1e-4);
   std::string text = slurp(cfg);
   text.replace(text.find("nx = 41\nny = 41"), 15, "nx = 45\nny = 45");
   std::ofstream(cfg) << text;
@@ -223,8 +215,8 @@ TEST(RunCommand, CtrlCWritesACheckpointAndItsHintResumes) {
 }
 
 TEST(RunCommand, SigtermWritesACheckpointAtTheCurrentStep) {
-  const fs::path dir = fresh("sigterm");
-  const fs::path cfg = write_config(dir, 1e-4);
+  const fs::path dir = cli_test::fresh_dir("run_test_sigterm");
+  const fs::path cfg = write_resume_config(dir, 1e-4);
   const int status = run_and_signal(cfg, dir / "out", SIGTERM, {}, 200);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
@@ -238,8 +230,8 @@ TEST(RunCommand, SigtermWritesACheckpointAtTheCurrentStep) {
 }
 
 TEST(RunCommand, KilledRunResumesFromItsLastCheckpoint) {
-  const fs::path dir = fresh("sigkill");
-  const fs::path cfg = write_config(dir, 1e-4);
+  const fs::path dir = cli_test::fresh_dir("run_test_sigkill");
+  const fs::path cfg = write_resume_config(dir, 1e-4);
   const int status = run_and_signal(cfg, dir / "out", SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status));
   EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
@@ -251,8 +243,8 @@ TEST(RunCommand, KilledRunResumesFromItsLastCheckpoint) {
 
 TEST(RunCommand, ADivergingRunStopsAndKeepsItsHistory) {
   // A tenth of the preload from the given attitude: the slider flies away.
-  const fs::path dir = fresh("diverge");
-  const fs::path cfg = write_config(dir, 1e-3);
+  const fs::path dir = cli_test::fresh_dir("run_test_diverge");
+  const fs::path cfg = write_resume_config(dir, 1e-3);
   std::string text = slurp(cfg);
   text.replace(text.find("preload_N = 0.0147"), 18, "preload_N = 0.0015");
   // [dynamics] is the table before [output]: its new keys go there.
@@ -269,8 +261,8 @@ TEST(RunCommand, ADivergingRunStopsAndKeepsItsHistory) {
 }
 
 TEST(RunCommand, ResumeWithoutACheckpointSaysSo) {
-  const fs::path dir = fresh("nocheckpoint");
-  const fs::path cfg = write_config(dir, 1e-4);
+  const fs::path dir = cli_test::fresh_dir("run_test_nocheckpoint");
+  const fs::path cfg = write_resume_config(dir, 1e-4);
   const auto r = run({"run", cfg.string(), "-o", (dir / "out").string(), "--resume"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no checkpoint to resume from"), std::string::npos) << r.err;
@@ -282,7 +274,7 @@ TEST(RunCommand, ResumeWithoutACheckpointSaysSo) {
 // pressure. A cold start from ambient pressure stalls there (residual 35.5 at 129^2),
 // which stopped such runs before their first step.
 TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
-  const fs::path dir = fresh("steadycontact");
+  const fs::path dir = cli_test::fresh_dir("run_test_steadycontact");
   const auto r = run({"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "-o", (dir / "out").string(),
                       "--set", "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.t_end_s=2e-6", "--set",
                       "dynamics.dt_s=1e-7", "--set", "dynamics.step_error_tolerance_m=0", "--set",
@@ -303,7 +295,7 @@ TEST(RunCommand, StartsAtTheSteadyAttitudeInContact) {
 // first, which does not converge in contact: residual 29 at 129^2.)
 TEST(RunCommand, ResumesPastTheEndOfAFinishedRunInContact) {
   HDISIM_RELEASE_ONLY();
-  const fs::path dir = fresh("contactresume");
+  const fs::path dir = cli_test::fresh_dir("run_test_contactresume");
   const std::vector<std::string> args{"run", std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml", "--set",
                                       "grid.nx=129", "--set", "grid.ny=129", "--set", "dynamics.start_fh_offset_m=0",
                                       "--set", "dynamics.dt_s=1e-7", "--set", "output.plots=false", "--set",

@@ -16,14 +16,6 @@ namespace fs = std::filesystem;
 using cli_test::run;
 using cli_test::slurp;
 
-const std::string kConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
-
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("hdisim_run_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
 // The number after "key": in a JSON text (our writer puts one key per line).
 double json_number(const std::string& json, const std::string& key) {
   std::smatch m;
@@ -43,20 +35,20 @@ std::size_t line_count(const fs::path& p) {
 }
 
 // The config's slider out of contact (no contact, adhesion or friction, 1.5 g) on a coarse grid.
-const std::vector<std::string> kCoarse = {"--set", "grid.nx=97",           "--set", "grid.ny=81",
+const std::vector<std::string> kRunCoarse = {"--set", "grid.nx=97",           "--set", "grid.ny=81",
                                           "--set", "output.plots=false",   "--set", "contact.model=none",
                                           "--set", "adhesion.model=none",  "--set", "friction.model=none",
                                           "--set", "suspension.preload_N=0.0147"};
 
-std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
-  a.insert(a.end(), kCoarse.begin(), kCoarse.end());
+std::vector<std::string> run_args(std::vector<std::string> a, const std::vector<std::string>& more = {}) {
+  a.insert(a.end(), kRunCoarse.begin(), kRunCoarse.end());
   a.insert(a.end(), more.begin(), more.end());
   return a;
 }
 
 TEST(RunCommands, SteadyBalancesThePreloadAndWritesItsFiles) {
-  const auto dir = fresh_dir("steady");
-  const auto r = run(args({"steady", kConfig, "-o", dir.string()}));
+  const auto dir = cli_test::fresh_dir("run_test_steady");
+  const auto r = run(run_args({"steady", cli_test::kFemtoConfig, "-o", dir.string()}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("converged after"), std::string::npos) << r.out;
   const std::string json = slurp(dir / "steady.json");
@@ -78,8 +70,8 @@ TEST(RunCommands, SteadyBalancesThePreloadAndWritesItsFiles) {
 }
 
 TEST(RunCommands, PressureReportsLoadAndFieldsAtTheFixedAttitude) {
-  const auto dir = fresh_dir("pressure");
-  const auto r = run(args({"pressure", kConfig, "-o", dir.string()},
+  const auto dir = cli_test::fresh_dir("run_test_pressure");
+  const auto r = run(run_args({"pressure", cli_test::kFemtoConfig, "-o", dir.string()},
                           {"--set", "attitude.fh_m=12e-9", "--set", "attitude.pitch_rad=1.8e-4"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string json = slurp(dir / "pressure.json");
@@ -89,8 +81,8 @@ TEST(RunCommands, PressureReportsLoadAndFieldsAtTheFixedAttitude) {
   EXPECT_GT(json_number(json, "iterations"), 0.0);
   EXPECT_LT(json_number(json, "residual"), 1e-8);  // the [solver] tolerance
   // Closer means more lift: the same slider at 10 nm carries more.
-  const auto dir2 = fresh_dir("pressure_closer");
-  ASSERT_EQ(run(args({"pressure", kConfig, "-o", dir2.string()},
+  const auto dir2 = cli_test::fresh_dir("run_test_pressure_closer");
+  ASSERT_EQ(run(run_args({"pressure", cli_test::kFemtoConfig, "-o", dir2.string()},
                      {"--set", "attitude.fh_m=10e-9", "--set", "attitude.pitch_rad=1.8e-4"}))
                 .exit_code,
             0);
@@ -100,8 +92,8 @@ TEST(RunCommands, PressureReportsLoadAndFieldsAtTheFixedAttitude) {
 }
 
 TEST(RunCommands, PressureThatDoesNotConvergeFailsWithItsHistoryAndWritesNothing) {
-  const auto dir = fresh_dir("pressure_fail");
-  const auto r = run(args({"pressure", kConfig, "-o", dir.string()},
+  const auto dir = cli_test::fresh_dir("run_test_pressure_fail");
+  const auto r = run(run_args({"pressure", cli_test::kFemtoConfig, "-o", dir.string()},
                           {"--set", "solver.max_iterations=1", "--set", "solver.grid_sequencing=false"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("did not converge in 1 Newton iterations"), std::string::npos) << r.err;
@@ -111,8 +103,8 @@ TEST(RunCommands, PressureThatDoesNotConvergeFailsWithItsHistoryAndWritesNothing
 }
 
 TEST(RunCommands, SteadyThatDoesNotConvergeSaysSoAndWritesNoResult) {
-  const auto dir = fresh_dir("steady_fail");
-  const auto r = run(args({"steady", kConfig, "-o", dir.string()}, {"--set", "steady.max_iterations=1"}));
+  const auto dir = cli_test::fresh_dir("run_test_steady_fail");
+  const auto r = run(run_args({"steady", cli_test::kFemtoConfig, "-o", dir.string()}, {"--set", "steady.max_iterations=1"}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("steady attitude did not converge in 1 attitude iterations"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "steady.json"));

@@ -22,15 +22,8 @@ using cli_test::slurp;
 
 const std::string kSeed = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hdisim_validity_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 // cli_test::write_run_config's case, 1000 steps of 0.1 us (about a second).
-fs::path write_config(const fs::path& dir) { return cli_test::write_run_config(dir); }
+fs::path write_validity_config(const fs::path& dir) { return cli_test::write_run_config(dir); }
 
 // A disk track flat but for a bump `height_m` high from s = 3.0 to 3.2 mm, which
 // reaches the slider's leading edge after about 89 us at 24 m/s.
@@ -68,8 +61,8 @@ void expect_stopped_invalid(const fs::path& out, std::size_t min_rows, std::size
 }
 
 TEST(Validity, ARunStartedIntoTheDiskWithoutContactStopsAtItsStart) {
-  const fs::path dir = fresh("start_low"), out = dir / "out";
-  const auto r = run({"run", write_config(dir).string(), "-o", out.string(), "--set", "dynamics.start_fh_offset_m=-5e-8"});
+  const fs::path dir = cli_test::fresh_dir("validity_test_start_low", true), out = dir / "out";
+  const auto r = run({"run", write_validity_config(dir).string(), "-o", out.string(), "--set", "dynamics.start_fh_offset_m=-5e-8"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.rfind("hdisim run: error: run: the slider is in the disk at t = 0 s: the spacing is -44.", 0), 0u)
       << r.err;
@@ -87,8 +80,8 @@ TEST(Validity, ARunStartedIntoTheDiskWithoutContactStopsAtItsStart) {
 }
 
 TEST(Validity, CheckRefusesAStartIntoTheDisk) {
-  const fs::path dir = fresh("check_start");
-  const fs::path cfg = write_config(dir);
+  const fs::path dir = cli_test::fresh_dir("validity_test_check_start", true);
+  const fs::path cfg = write_validity_config(dir);
   auto r = run({"check", cfg.string(), "--set", "dynamics.start=\"attitude\"", "--set", "dynamics.start_fh_offset_m=-5e-8"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "--set dynamics.start_fh_offset_m=-5e-8: error: [dynamics] start_fh_offset_m: expected a [dynamics] "
@@ -121,8 +114,8 @@ TEST(Validity, CheckRefusesAStartIntoTheDisk) {
 // The case: a track with a 1 um bump "completed" with a mean minimum spacing
 // of -885,651 nm. It stops where the bump reaches the leading edge.
 TEST(Validity, ARunOverABumpWithoutContactStopsWhereTheSliderMeetsIt) {
-  const fs::path dir = fresh("bump"), out = dir / "out";
-  std::vector<std::string> args{"run", write_config(dir).string(), "-o", out.string()};
+  const fs::path dir = cli_test::fresh_dir("validity_test_bump", true), out = dir / "out";
+  std::vector<std::string> args{"run", write_validity_config(dir).string(), "-o", out.string()};
   for (const auto& a : bump_args(write_bump(dir, 1e-6))) args.push_back(a);
   const auto r = run(args);
   EXPECT_EQ(r.exit_code, 1);
@@ -140,8 +133,8 @@ TEST(Validity, ARunOverABumpWithoutContactStopsWhereTheSliderMeetsIt) {
 // With a contact model the same bump is an interference of hundreds of nanometres, past
 // what the elastic model is valid for (0.5 % of the contact's size): the run stops there.
 TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
-  const fs::path dir = fresh("bump_contact"), out = dir / "out";
-  std::vector<std::string> args{"run", write_config(dir).string(), "-o", out.string(), "--set",
+  const fs::path dir = cli_test::fresh_dir("validity_test_bump_contact", true), out = dir / "out";
+  std::vector<std::string> args{"run", write_validity_config(dir).string(), "-o", out.string(), "--set",
                                 "contact.model=\"influence_coefficient\""};
   for (const auto& a : bump_args(write_bump(dir, 1e-6))) args.push_back(a);
   const auto r = run(args);
@@ -160,7 +153,7 @@ TEST(Validity, ARunOverABumpWithContactStopsPastTheModelsValidity) {
 // The asperity models' bound: a separation far below their fitted range (-15.7 sigma
 // here) describes merged asperities, which neither statistics has.
 TEST(Validity, AnAsperityContactPastItsSeparationBoundIsRefused) {
-  const fs::path dir = fresh("asperity");
+  const fs::path dir = cli_test::fresh_dir("validity_test_asperity", true);
   const auto r = run({"pressure", kSeed, "--set", "attitude.fh_m=-1e-8", "--set", "contact.model=\"greenwood_williamson\"",
                       "--set", "grid.nx=65", "--set", "grid.ny=65", "--set", "output.plots=false", "-o",
                       (dir / "out").string()});
@@ -197,7 +190,7 @@ TEST(Validity, ContactPressureAboveTheHardnessIsAWarning) {
   // The seed slider flying in contact (129^2): 15.58 MPa at the trailing pad, against
   // a hardness set below it (the default 10 GPa is not reached within the model's
   // validity on this slider: the pressure is a strain of E* times it).
-  const fs::path dir = fresh("hardness");
+  const fs::path dir = cli_test::fresh_dir("validity_test_hardness", true);
   const std::vector<std::string> args{"steady", kSeed, "--set", "grid.nx=129", "--set", "grid.ny=129", "--set",
                                       "output.plots=false", "--set", "contact.influence_coefficient.hardness_Pa=1e7"};
   auto with = [&](std::vector<std::string> more) {
@@ -233,7 +226,7 @@ TEST(Validity, ContactPressureAboveTheHardnessIsAWarning) {
 // word: an interference of 2.9 um, a strain of 1 % (against the contact's size), past
 // the elastic model's validity. Refused, with the hardness warning beside it.
 TEST(Validity, AContactPastTheElasticModelsValidityIsRefused) {
-  const fs::path dir = fresh("roll");
+  const fs::path dir = cli_test::fresh_dir("validity_test_roll", true);
   const auto bad = run({"pressure", kSeed, "--set", "attitude.roll_rad=0.01", "--set", "output.plots=false", "-o",
                         (dir / "bad").string()});
   EXPECT_EQ(bad.exit_code, 1);
@@ -255,7 +248,7 @@ TEST(Validity, AContactPastTheElasticModelsValidityIsRefused) {
 }
 
 TEST(Validity, AKnudsenNumberOutsideTheSlipLawsRangeIsAWarning) {
-  const fs::path dir = fresh("knudsen");
+  const fs::path dir = cli_test::fresh_dir("validity_test_knudsen", true);
   const auto r = run({"pressure", kSeed, "--set", "slip.model=\"first_order\"", "--set", "contact.model=\"none\"",
                       "--set", "grid.nx=65", "--set", "grid.ny=65", "--set", "attitude.fh_m=10e-9", "--set",
                       "output.plots=false", "-o", (dir / "out").string()});
@@ -274,7 +267,7 @@ TEST(Validity, AKnudsenNumberOutsideTheSlipLawsRangeIsAWarning) {
 
 TEST(Validity, AGridTooCoarseForTheContactPatchIsAWarning) {
   // The seed configuration's trailing-pad contact is 2 nodes across at 65^2.
-  const fs::path dir = fresh("coarse");
+  const fs::path dir = cli_test::fresh_dir("validity_test_coarse", true);
   const auto r = run({"steady", kSeed, "--set", "grid.nx=65", "--set", "grid.ny=65", "--set", "output.plots=false",
                       "-o", (dir / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -285,8 +278,8 @@ TEST(Validity, AGridTooCoarseForTheContactPatchIsAWarning) {
 }
 
 TEST(Validity, AWarningFreeRunListsNone) {
-  const fs::path dir = fresh("no_warnings");
-  const auto r = run({"run", write_config(dir).string(), "-o", (dir / "out").string(), "--set", "dynamics.t_end_s=1e-5"});
+  const fs::path dir = cli_test::fresh_dir("validity_test_no_warnings", true);
+  const auto r = run({"run", write_validity_config(dir).string(), "-o", (dir / "out").string(), "--set", "dynamics.t_end_s=1e-5"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const auto w = hdisim::io::read_json(dir / "out" / "summary.json")["warnings"];
@@ -308,8 +301,8 @@ TEST(Validity, MessagesNameTheKeyWrittenAndPrintFiniteNumbers) {
   }
   // dt_s against t_end_s at the one the user wrote last, with readable figures
   // (std::to_string printed 0.000000 s).
-  const fs::path cfg_dir = fresh("times");
-  const fs::path cfg = write_config(cfg_dir);
+  const fs::path cfg_dir = cli_test::fresh_dir("validity_test_times", true);
+  const fs::path cfg = write_validity_config(cfg_dir);
   auto t = run({"check", cfg.string(), "--set", "dynamics.t_end_s=1e-9"});
   EXPECT_EQ(t.err, "--set dynamics.t_end_s=1e-9: error: [dynamics] t_end_s: expected at least dt_s (1e-07 s), got "
                    "1e-09 s\n");
@@ -318,7 +311,7 @@ TEST(Validity, MessagesNameTheKeyWrittenAndPrintFiniteNumbers) {
   fs::remove_all(cfg_dir);
   // Pitched up, a negative fh is a slider in contact: without a contact model the
   // pressure solve refuses it, naming where it is in the disk.
-  const fs::path dir = fresh("messages");
+  const fs::path dir = cli_test::fresh_dir("validity_test_messages", true);
   const auto r = run({"pressure", kSeed, "--set", "attitude.fh_m=-1e-8", "--set", "contact.model=\"none\"", "--set",
                       "grid.nx=65", "--set", "grid.ny=65", "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 1);
@@ -335,7 +328,7 @@ TEST(Validity, MessagesNameTheKeyWrittenAndPrintFiniteNumbers) {
 // The skew of 45 degrees: "no equilibrium" names the skew as what moved the
 // slider out of the range where its ABS balances the load.
 TEST(Validity, NoEquilibriumNamesTheInputsThatMostChangeTheImbalance) {
-  const fs::path dir = fresh("skew");
+  const fs::path dir = cli_test::fresh_dir("validity_test_skew", true);
   const auto r = run({"steady", kSeed, "--set", "disk.skew_deg=45", "--set", "grid.nx=65", "--set", "grid.ny=65",
                       "--set", "output.plots=false", "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 1);

@@ -21,7 +21,7 @@ using hdisim::ic::RandomRoughness;
 
 namespace {
 
-const double kR = 1e-3, kDelta = 10e-9;
+const double kSphereR = 1e-3, kDelta = 10e-9;
 // On the slider-sized grid: a crown of radius 100 mm, which that grid resolves (its
 // nodes interpolate the sphere to 0.1 nm where they are 5 um apart).
 const double kCrown = 0.1;
@@ -52,7 +52,7 @@ Grid clustered_grid(std::size_t nx, std::size_t ny) {
 }
 
 // Spacing of a sphere of radius R whose lowest point is at (xc, yc), delta into the disk.
-std::vector<double> sphere(const Grid& g, double xc, double yc, double delta, double R = kR) {
+std::vector<double> sphere(const Grid& g, double xc, double yc, double delta, double R = kSphereR) {
   std::vector<double> h(g.size());
   for (std::size_t j = 0; j < g.ny(); ++j)
     for (std::size_t i = 0; i < g.nx(); ++i) {
@@ -82,7 +82,7 @@ Loads loads(const Grid& g, const std::vector<double>& p) {
 // On a uniform grid the nodes are the cells: the Hertz solution, with the pressure
 // of an edge node scaled by its half control volume.
 TEST(Model, UniformGridIsUsedAsIs) {
-  const double a = std::sqrt(kR * kDelta);
+  const double a = std::sqrt(kSphereR * kDelta);
   Grid g = Grid::uniform(3.2 * a, 3.2 * a, 97, 97);
   InfluenceCoefficientContact m(options());
   m.bind(g.view());
@@ -91,7 +91,7 @@ TEST(Model, UniformGridIsUsedAsIs) {
   std::vector<double> p(g.size()), dp(g.size(), 1.0);
   const auto rep = m.pressure(sphere(g, 1.6 * a, 0, kDelta), p, dp);
   ASSERT_TRUE(rep.converged);
-  const auto ref = hertz_at_approach(kR, kDelta, default_e_star());
+  const auto ref = hertz_at_approach(kSphereR, kDelta, default_e_star());
   EXPECT_NEAR(loads(g, p).F / ref.F, 1.0, 0.02);
   EXPECT_NEAR(loads(g, p).F / m.elastic()->force_N(), 1.0, 1e-12);
   EXPECT_NEAR(std::sqrt(rep.real_area_m2 / M_PI) / ref.a, 1.0, 0.02);
@@ -260,7 +260,7 @@ TEST(Model, IterationCapReported) {
 
 // The contact datum: offset d on spacing h is the smooth model on h - d.
 TEST(Model, OffsetShiftsTheDatum) {
-  const double a = std::sqrt(kR * kDelta);
+  const double a = std::sqrt(kSphereR * kDelta);
   Grid g = Grid::uniform(3.2 * a, 3.2 * a, 64, 64);
   ModelOptions o = options();
   o.offset_m = 3e-9;
@@ -273,7 +273,7 @@ TEST(Model, OffsetShiftsTheDatum) {
   for (double& v : h) v -= 3e-9;
   plain.pressure(h, p2, {});
   EXPECT_NEAR(loads(g, p1).F / loads(g, p2).F, 1.0, 1e-7);
-  EXPECT_GT(loads(g, p1).F, 1.2 * hertz_at_approach(kR, kDelta, default_e_star()).F);
+  EXPECT_GT(loads(g, p1).F, 1.2 * hertz_at_approach(kSphereR, kDelta, default_e_star()).F);
 }
 
 // The roughness: the same seed gives the same heights anywhere (whichever grid asks),

@@ -15,7 +15,7 @@
 namespace hdisim {
 namespace {
 
-std::string rail_error(const std::string& text) {
+std::string built_rail_error(const std::string& text) {
   try {
     CmlRailGeometry g(parse_cml_rail(text, "Rail.dat"));
   } catch (const GeometryError& e) {
@@ -48,29 +48,29 @@ const char* kRail =
 
 TEST(FuzzRegressions, RailVertexCountBeyondALongIsRefused) {
   // long(1e300) was undefined behaviour (UBSan: float-cast-overflow).
-  EXPECT_EQ(rail_error("rail\nheader\n1.0e-3 0.8e-3 0.2e-3\n1 0\n1e300 1\n"),
+  EXPECT_EQ(built_rail_error("rail\nheader\n1.0e-3 0.8e-3 0.2e-3\n1 0\n1e300 1\n"),
             "Rail.dat:5: rail 1 (npts style): expected at most 0 vertices (what the rest of the file holds), got 1e+300");
   // A count of 2^63 rounds to a double above every long.
-  EXPECT_EQ(rail_error("rail\nheader\n1.0e-3 0.8e-3 0.2e-3\n9223372036854775808 0\n"),
+  EXPECT_EQ(built_rail_error("rail\nheader\n1.0e-3 0.8e-3 0.2e-3\n9223372036854775808 0\n"),
             "Rail.dat:4: rail and wall counts (nRails nWalls): expected integers >= 0, got 9.22337e+18");
 }
 
 TEST(FuzzRegressions, RailSliderOfNoWidthIsRefused) {
   // A width of 7e-204 m passed and its camber term came out 0/0 = NaN everywhere.
-  EXPECT_EQ(rail_error("taper only\n-\n8.5e-4 7.0e-204 2.3e-4\n0 0\n2e-7 1e-2 1e-6\n0 0 0\n3.5e-4\n"),
+  EXPECT_EQ(built_rail_error("taper only\n-\n8.5e-4 7.0e-204 2.3e-4\n0 0\n2e-7 1e-2 1e-6\n0 0 0\n3.5e-4\n"),
             "Rail.dat:3: slider dimensions (L W T): expected three positive lengths in m, each between 1e-06 and 1, got "
             "0.00085, 7e-204, 0.00023");
-  EXPECT_EQ(rail_error(kRail), "no error");
+  EXPECT_EQ(built_rail_error(kRail), "no error");
 }
 
 TEST(FuzzRegressions, RailLengthsOfMetresAreRefused) {
   // A vertex at x = 6e300 m passed and its wall distances came out inf - inf = NaN.
   const std::string head = "rail\nheader\n1.0e-3 0.8e-3 0.2e-3\n1 1\n4 1\n";
-  EXPECT_EQ(rail_error(head + "1e-4 1e-4 1\n6e300 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n0\n2\n-1e-6 1e-6\n0 0\n0 0 2e-6\n0 0 0\n"),
+  EXPECT_EQ(built_rail_error(head + "1e-4 1e-4 1\n6e300 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n0\n2\n-1e-6 1e-6\n0 0\n0 0 2e-6\n0 0 0\n"),
             "Rail.dat:7: rail 1 vertex 2 (x y iwall): expected x and y in m below 1 in size, got 6e+300 0.0001");
-  EXPECT_EQ(rail_error(head + "1e-4 1e-4 1\n9e-4 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n2\n"),
+  EXPECT_EQ(built_rail_error(head + "1e-4 1e-4 1\n9e-4 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n2\n"),
             "Rail.dat:10: rail 1 depth: expected a length in m below 1, got 2");
-  EXPECT_EQ(rail_error(head + "1e-4 1e-4 1\n9e-4 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n0\n2\n-1e-6 1e300\n0 0\n0 0 2e-6\n0 0 0\n"),
+  EXPECT_EQ(built_rail_error(head + "1e-4 1e-4 1\n9e-4 1e-4 0\n9e-4 7e-4 0\n1e-4 7e-4 0\n0\n2\n-1e-6 1e300\n0 0\n0 0 2e-6\n0 0 0\n"),
             "Rail.dat:12: wall profile 1 distances: expected lengths in m below 1 in size, got 1e+300");
 }
 

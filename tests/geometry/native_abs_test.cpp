@@ -10,19 +10,8 @@
 namespace hdisim {
 namespace {
 
-constexpr double L = 1e-3, B = 0.8e-3;
-
 AbsGeometry parse(const std::string& text) {
-  return AbsGeometry(parse_abs_toml(text, "t.toml", L, B), "t.toml");
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_abs_toml(text, "t.toml", L, B);
-  } catch (const GeometryError& e) {
-    return e.what();
-  }
-  return "no error";
+  return AbsGeometry(parse_abs_toml(text, "t.toml", test::kAbsL, test::kAbsB), "t.toml");
 }
 
 const char* kTwoRegions = R"(
@@ -40,8 +29,8 @@ polygon_m = [[0.4e-3, -0.1e-3], [0.6e-3, -0.1e-3], [0.6e-3, 0.1e-3], [0.4e-3, 0.
 
 TEST(NativeAbs, PaintsRegionsInOrderOverTheBaseRecess) {
   const AbsGeometry g = parse(kTwoRegions);
-  EXPECT_DOUBLE_EQ(g.length_m(), L);
-  EXPECT_DOUBLE_EQ(g.width_m(), B);
+  EXPECT_DOUBLE_EQ(g.length_m(), test::kAbsL);
+  EXPECT_DOUBLE_EQ(g.width_m(), test::kAbsB);
   EXPECT_DOUBLE_EQ(g.depth_m(0.05e-3, 0.0), 2e-6);     // no region
   EXPECT_DOUBLE_EQ(g.depth_m(0.2e-3, 0.0), 0.0);       // pad
   EXPECT_DOUBLE_EQ(g.depth_m(0.45e-3, 0.0), 0.2e-6);   // the later step paints over the pad
@@ -94,38 +83,38 @@ twist_m = 2e-9
 }
 
 TEST(NativeAbs, ErrorsNameFileLineKeyAndExpectation) {
-  EXPECT_EQ(error_of("base_depth_m = -1e-6\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = -1e-6\n"),
             "t.toml:1: base_depth_m: expected the base recess depth in m (a number >= 0), got -1e-06");
-  EXPECT_EQ(error_of("crown_m = 0\n"),
+  EXPECT_EQ(test::abs_error("crown_m = 0\n"),
             "t.toml:1: base_depth_m: missing: the recess depth (m) wherever no region covers");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\n[[region]]\ndepth_m = 0\npolygon_m = [[0, 0], [1e-4, 0]]\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\n[[region]]\ndepth_m = 0\npolygon_m = [[0, 0], [1e-4, 0]]\n"),
             "t.toml:4: region[1].polygon_m: expected at least 3 [x, y] vertices, got 2");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\n[[region]]\ndepth_m = 0\npolygon_m = [[0, 0], [1e-4, \"a\"], [0, 1e-4]]\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\n[[region]]\ndepth_m = 0\npolygon_m = [[0, 0], [1e-4, \"a\"], [0, 1e-4]]\n"),
             "t.toml:4: region[1].polygon_m[2]: expected y in m (a number), got a string");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\n[[region]]\npolygon_m = [[0, 0], [1e-4, 0], [0, 1e-4]]\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\n[[region]]\npolygon_m = [[0, 0], [1e-4, 0], [0, 1e-4]]\n"),
             "t.toml:2: region[1].depth_m: missing: every region needs depth_m (m, 0 = ABS)");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\n[[region]]\ndepth_m = [0, 1e-7]\n"
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\n[[region]]\ndepth_m = [0, 1e-7]\n"
                      "polygon_m = [[0, 0], [1e-4, 0], [0, 1e-4]]\n"),
             "t.toml:3: region[1].depth_m: expected one depth or 3 depths (planar top through the first three "
             "vertices), got 2");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\nwidth_m = 0.7e-3\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\nwidth_m = 0.7e-3\n"),
             "t.toml:2: width_m: the ABS file says 0.0007 m but the config's [slider] width_m is 0.0008 m; they must "
             "agree");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\nbase_dept_m = 1\n"),
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\nbase_dept_m = 1\n"),
             "t.toml:2: base_dept_m: unknown key (expected one of: length_m, width_m, base_depth_m, crown_m, camber_m, "
             "twist_m, taper_length_m, taper_angle_rad, region)");
-  EXPECT_EQ(error_of("base_depth_m = 1e-6\n[[region]]\ndepth_m = [0, 0, 1e-7]\npolygon_m = [[0, 0], [1e-4, 0], [2e-4, "
+  EXPECT_EQ(test::abs_error("base_depth_m = 1e-6\n[[region]]\ndepth_m = [0, 0, 1e-7]\npolygon_m = [[0, 0], [1e-4, 0], [2e-4, "
                      "0], [0, 1e-4]]\n"),
             "t.toml:2: region[1]: a planar top (3 depths) needs its first three vertices not on one line");
-  const std::string bad = error_of("base_depth_m = = 1\n");
+  const std::string bad = test::abs_error("base_depth_m = = 1\n");
   EXPECT_EQ(bad.rfind("t.toml:1: not valid TOML: ", 0), 0u) << bad;
 }
 
 TEST(NativeAbs, LoadGeometryChoosesTheReaderAndChecksDimensions) {
   const auto file = test::write_temp("two.toml", kTwoRegions);
   SliderSpec s;
-  s.length_m = L;
-  s.width_m = B;
+  s.length_m = test::kAbsL;
+  s.width_m = test::kAbsB;
   s.abs = file.filename().string();
   const auto g = make_geometry(s, file.parent_path());
   EXPECT_DOUBLE_EQ(g->depth_m(0.45e-3, 0.0), 0.2e-6);

@@ -14,7 +14,21 @@
 #include <string>
 #include <vector>
 
+#include "hdisim/geometry/abs_geometry.hpp"
+#include "hdisim/geometry/geometry_error.hpp"
+
 namespace hdisim::test {
+
+// The slider of the ABS TOML tests, and the GeometryError (or "no error") of a text.
+inline constexpr double kAbsL = 1e-3, kAbsB = 0.8e-3;
+inline std::string abs_error(const std::string& text) {
+  try {
+    parse_abs_toml(text, "t.toml", kAbsL, kAbsB);
+  } catch (const GeometryError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 inline std::filesystem::path source_dir() { return HDISIM_SOURCE_DIR; }
 // CML-format files the project wrote itself (tests/data/cml/README.md).

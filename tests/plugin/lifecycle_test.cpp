@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "hdisim/plugin/registry.hpp"
+#include "plugin_test_support.hpp"
 #include "hdisim/slip_model.hpp"
 
 namespace fs = std::filesystem;
@@ -28,14 +29,7 @@ bool is_loaded(const fs::path& lib) {
   return h != nullptr;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const PluginError& e) {
-    return e.what();
-  }
-  return "(no PluginError)";
-}
+using plugin_test::error_of;
 
 double qbar_at(const hdisim::SlipModel& m, double d) {
   double q = 0;

@@ -8,6 +8,7 @@
 
 #include "hdisim/contact_model.hpp"
 #include "hdisim/plugin/registry.hpp"
+#include "plugin_test_support.hpp"
 #include "hdisim/slip_model.hpp"
 #include "hdisim/suspension_model.hpp"
 
@@ -21,14 +22,7 @@ namespace {
 
 const fs::path kGood = fs::path(HDISIM_TEST_PLUGIN_DIR) / "good";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const PluginError& e) {
-    return e.what();
-  }
-  return "(no PluginError)";
-}
+using plugin_test::error_of;
 
 PluginRegistry fixtures() {
   PluginRegistry r;

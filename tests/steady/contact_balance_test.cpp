@@ -10,6 +10,7 @@
 #include "hdisim/loads/surface_forces.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "steady_test_support.hpp"
 
 namespace {
 
@@ -87,17 +88,9 @@ class Coulomb final : public FrictionLaw {
   }
 };
 
-class FixedLoad final : public SuspensionModel {
- public:
-  explicit FixedLoad(StaticLoad s) : s_(s) {}
-  StaticLoad static_load(double, double) const override { return s_; }
-  SixForce dynamic_force(const SixDof&, const SixDof&) const override { return {}; }
-
- private:
-  StaticLoad s_;
-};
-
-constexpr double kL = 0.85e-3, kB = 0.70e-3;
+using steady_test::FixedLoad;
+using steady_test::kB;
+using steady_test::kL;
 
 // A two-pad slider: a full-width leading pad and a small trailing pad at the ABS
 // level over a 1 um recess. Unlike a plane slider, whose load at femto spacings
@@ -115,7 +108,7 @@ class TwoPads final : public RecessMap {
 };
 
 // On a 10 m/s disk, with a 0.1 nm spacing floor so that Reynolds solves through contact.
-struct Bench {
+struct TwoPadBench {
   TwoPads flat;
   SecondOrderSlip slip;
   AirProperties air;
@@ -137,7 +130,7 @@ double balance_error(const SteadyResult& r) {
 TEST(SteadyContact, AHugePreloadEndsOnAContactSupportedAttitude) {
   // Ten times what the film carries at 20 nm: the slider comes down until the
   // contact layer (5 nm thick) carries the rest, and the balance closes.
-  Bench b;
+  TwoPadBench b;
   LayerContact contact(1e20, 5e-9);
   SurfaceForces surface(b.solver.grid(), b.disk, {&contact, nullptr, nullptr});
   StaticLoad load;
@@ -156,7 +149,7 @@ TEST(SteadyContact, AHugePreloadEndsOnAContactSupportedAttitude) {
 TEST(SteadyContact, LocalAndNonLocalJacobiansGiveTheSameIterations) {
   // The analytic (local) and re-solved (non-local) surface sensitivities agree, so
   // Newton takes the same path to the same attitude.
-  Bench b1, b2;
+  TwoPadBench b1, b2;
   LayerContact local(1e20, 5e-9);
   NonLocalLayerContact nonlocal(1e20, 5e-9);
   SurfaceForces s1(b1.solver.grid(), b1.disk, {&local, nullptr, nullptr});
@@ -177,7 +170,7 @@ TEST(SteadyContact, LocalAndNonLocalJacobiansGiveTheSameIterations) {
 }
 
 TEST(SteadyContact, SurfaceSensitivityMatchesFiniteDifferences) {
-  Bench b;
+  TwoPadBench b;
   LayerContact contact(1e20, 5e-9);
   HalfLj adhesion;
   Coulomb friction;
@@ -218,7 +211,7 @@ TEST(SteadyContact, InPlaneMomentsEnterTheBalance) {
   // With the shear's moments about the load point (lever arm: the thickness), the
   // converged attitude differs from the pressure-only one, and re-evaluating the
   // loads there closes the balance with the moments included.
-  Bench b;
+  TwoPadBench b;
   StaticLoad load;
   load.preload_N = 0.004;
   load.load_dx_m = 0.2e-3;
@@ -240,7 +233,7 @@ TEST(SteadyContact, InPlaneMomentsEnterTheBalance) {
 TEST(SteadyContact, SaysTheLoadCapacityIsBelowThePreload) {
   // No contact model, a preload the film cannot carry: the solver drives the slider
   // down to the spacing floor and says why there is no equilibrium, in one line.
-  Bench b;
+  TwoPadBench b;
   StaticLoad load;
   load.preload_N = 50.0;
   load.load_dx_m = 0.2e-3;

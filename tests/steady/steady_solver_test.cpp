@@ -7,6 +7,7 @@
 #include "hdisim/core/grid.hpp"
 #include "hdisim/reynolds/bearing.hpp"
 #include "hdisim/steady/steady_solver.hpp"
+#include "steady_test_support.hpp"
 
 namespace {
 
@@ -25,24 +26,9 @@ class FirstOrderSlip final : public SlipModel {
   }
 };
 
-class FixedLoad final : public SuspensionModel {
- public:
-  explicit FixedLoad(StaticLoad s, double k_pitch = 0, double pitch_static = 0)
-      : s_(s), k_(k_pitch), static_(pitch_static) {}
-  StaticLoad static_load(double pitch, double) const override {
-    StaticLoad s = s_;
-    s.pitch_torque_N_m += k_ * (static_ - pitch);
-    s.dpitch_torque_dpitch_N_m = -k_;
-    return s;
-  }
-  SixForce dynamic_force(const SixDof&, const SixDof&) const override { return {}; }
-
- private:
-  StaticLoad s_;
-  double k_, static_;
-};
-
-constexpr double kL = 0.85e-3, kB = 0.70e-3;
+using steady_test::FixedLoad;
+using steady_test::kB;
+using steady_test::kL;
 
 // A flat slider at a moderate bearing number (Lambda ~ 400): at femto spacings the
 // plane slider's load depends on little but the inlet/outlet ratio, which makes the

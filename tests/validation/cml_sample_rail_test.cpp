@@ -16,11 +16,9 @@
 namespace hdisim {
 namespace {
 
-std::filesystem::path cml_dir() { return test::cml_sample(); }
-
 TEST(CmlSample, ReadsTheSampleRailFile) {
   REQUIRE_CML_SAMPLE("Rail.dat");
-  const CmlRailFile f = read_cml_rail(cml_dir() / "Rail.dat");
+  const CmlRailFile f = read_cml_rail(test::cml_sample() / "Rail.dat");
   EXPECT_DOUBLE_EQ(f.length_m, 8.435e-4);
   EXPECT_DOUBLE_EQ(f.width_m, 7.0e-4);
   EXPECT_DOUBLE_EQ(f.thickness_m, 2.3e-4);
@@ -73,8 +71,8 @@ bool on_rail_edge(const CmlRailFile& f, double x, double y) {
 TEST(CmlSample, RailAgreesNodeByNodeWithCmlAir257) {
   REQUIRE_CML_SAMPLE("cml_geometry_257/geom.dat.gz");
   REQUIRE_CML_SAMPLE("Rail.dat");
-  const auto dir = cml_dir() / "cml_geometry_257";
-  const CmlRailFile file = read_cml_rail(cml_dir() / "Rail.dat");
+  const auto dir = test::cml_sample() / "cml_geometry_257";
+  const CmlRailFile file = read_cml_rail(test::cml_sample() / "Rail.dat");
   const CmlRailGeometry g(file);
   const auto xh = test::read_numbers(test::read_file(dir / "x.dat"));
   const auto yh = test::read_numbers(test::read_file(dir / "y.dat"));
@@ -124,7 +122,7 @@ TEST(CmlSample, RailAgreesNodeByNodeWithCmlAir257) {
 // CML's own file written back by the exporter reads to the same numbers and geometry.
 TEST(CmlSample, RailWriteThenReadIsExact) {
   REQUIRE_CML_SAMPLE("Rail.dat");
-  const CmlRailFile a = read_cml_rail(cml_dir() / "Rail.dat");
+  const CmlRailFile a = read_cml_rail(test::cml_sample() / "Rail.dat");
   const CmlRailFile b = parse_cml_rail(write_cml_rail(a), "rewritten.dat");
   ASSERT_EQ(b.rails.size(), a.rails.size());
   for (std::size_t r = 0; r < a.rails.size(); ++r) {
@@ -155,7 +153,7 @@ using test::spacing_at;
 
 TEST(CmlSample, GridIsFinerAtItsRailEdges) {
   REQUIRE_CML_SAMPLE("Rail.dat");
-  const auto rail = cml_dir() / "Rail.dat";
+  const auto rail = test::cml_sample() / "Rail.dat";
   const CmlRailGeometry geo(read_cml_rail(rail));
   GridSpec spec;  // 257 x 257, features on
   const Grid g = build_grid(geo, spec);

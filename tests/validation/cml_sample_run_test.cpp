@@ -16,8 +16,6 @@
 namespace hdisim {
 namespace {
 
-std::filesystem::path cml_dir() { return test::cml_sample(); }
-
 double real_at(const toml::table& t, const char* section, const char* key) {
   const auto v = t[section][key].value<double>();
   EXPECT_TRUE(v.has_value()) << section << "." << key;
@@ -33,7 +31,7 @@ std::vector<double> reals_at(const toml::table& t, const char* section, const ch
 
 TEST(CmlSample, ReadsTheSampleWithItsSblBlock) {
   REQUIRE_CML_SAMPLE("Run.dat");
-  const CmlRun r = read_cml_run(cml_dir() / "Run.dat");
+  const CmlRun r = read_cml_run(test::cml_sample() / "Run.dat");
   EXPECT_TRUE(r.has_sbl_block);
   EXPECT_DOUBLE_EQ(r.hm_m, 9e-9);
   EXPECT_DOUBLE_EQ(r.pitch_rad, 4.5e-5);
@@ -80,7 +78,7 @@ TEST(CmlSample, ReadsEveryStandardVariant) {
                                                           {"run_401_userair.dat", 401}, {"run_513.dat", 513}};
   for (const auto& [name, n] : files) {
     SCOPED_TRACE(name);
-    const CmlRun r = read_cml_run(cml_dir() / "cml_runs" / name);
+    const CmlRun r = read_cml_run(test::cml_sample() / "cml_runs" / name);
     EXPECT_FALSE(r.has_sbl_block);
     EXPECT_EQ(r.nx, n);
     EXPECT_EQ(r.ny, n);
@@ -92,8 +90,8 @@ TEST(CmlSample, ReadsEveryStandardVariant) {
 
 TEST(CmlSample, ImportsTheSampleIntoHdisimKeys) {
   REQUIRE_CML_SAMPLE("Run.dat");
-  const CmlRun run = read_cml_run(cml_dir() / "Run.dat");
-  const CmlRailFile rail = read_cml_rail(cml_dir() / "Rail.dat");
+  const CmlRun run = read_cml_run(test::cml_sample() / "Run.dat");
+  const CmlRailFile rail = read_cml_rail(test::cml_sample() / "Rail.dat");
   const CmlImport imp = cml_to_config(run, rail, "Rail.dat");
   const toml::table t = toml::parse(imp.toml);
   // Standard air at 25 C (docs/physics/conventions.md), not the file's 63.5 nm and 1.86e-5 Pa s.
@@ -133,12 +131,12 @@ TEST(CmlSample, ImportsTheSampleIntoHdisimKeys) {
 
 TEST(CmlSample, UserAirKeepsTheFileValuesAndNoImfHasNoAdhesion) {
   REQUIRE_CML_SAMPLE("cml_runs/run_401_userair.dat");
-  const CmlRailFile rail = read_cml_rail(cml_dir() / "Rail.dat");
-  const CmlImport user = cml_to_config(read_cml_run(cml_dir() / "cml_runs" / "run_401_userair.dat"), rail, "x");
+  const CmlRailFile rail = read_cml_rail(test::cml_sample() / "Rail.dat");
+  const CmlImport user = cml_to_config(read_cml_run(test::cml_sample() / "cml_runs" / "run_401_userair.dat"), rail, "x");
   const toml::table t = toml::parse(user.toml);
   EXPECT_DOUBLE_EQ(real_at(t, "air", "viscosity_Pa_s"), 1.86e-5);
   EXPECT_DOUBLE_EQ(real_at(t, "air", "mean_free_path_m"), 63.5e-9);
-  const CmlImport noimf = cml_to_config(read_cml_run(cml_dir() / "cml_runs" / "run_401_noimf.dat"), rail, "x");
+  const CmlImport noimf = cml_to_config(read_cml_run(test::cml_sample() / "cml_runs" / "run_401_noimf.dat"), rail, "x");
   EXPECT_TRUE(noimf.warnings.empty());
   EXPECT_FALSE(toml::parse(noimf.toml).contains("adhesion"));
 }
@@ -148,9 +146,9 @@ TEST(CmlSample, UserAirKeepsTheFileValuesAndNoImfHasNoAdhesion) {
 // same values where hdisim maps them.
 TEST(CmlSample, ExportOfTheImportHasCmlsLayout) {
   REQUIRE_CML_SAMPLE("cml_runs/run_401_userair.dat");
-  const auto run_file = cml_dir() / "cml_runs" / "run_401_userair.dat";
+  const auto run_file = test::cml_sample() / "cml_runs" / "run_401_userair.dat";
   const CmlRun run = read_cml_run(run_file);
-  const CmlImport imp = cml_to_config(run, read_cml_rail(cml_dir() / "Rail.dat"), (cml_dir() / "Rail.dat").string());
+  const CmlImport imp = cml_to_config(run, read_cml_rail(test::cml_sample() / "Rail.dat"), (test::cml_sample() / "Rail.dat").string());
   PluginRegistry reg;
   reg.scan(HDISIM_PLUGIN_DIR);
   const RunConfig cfg = test::imported_config(imp, test::temp_path("sample/cml.toml"), reg);

@@ -15,7 +15,7 @@ namespace {
 
 double norm(const std::array<double, 3>& e) { return std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]); }
 
-std::string num(double v) {
+std::string num4g(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
@@ -80,15 +80,15 @@ std::string equilibrium_hint(const RunConfig& config, const PluginRegistry& regi
     return std::fabs(a.imbalance - now) > std::fabs(b.imbalance - now);
   });
   if (moved.size() > 2) moved.resize(2);
-  std::string hint = "; the inputs that most change the imbalance there (scaled " + num(now) + "): ";
+  std::string hint = "; the inputs that most change the imbalance there (scaled " + num4g(now) + "): ";
   std::string culprits;
   int n_culprits = 0;
   for (std::size_t n = 0; n < moved.size(); ++n) {
     const Candidate& c = moved[n];
     const ValueOrigin o = config.origin(c.dotted);
-    hint += (n ? ", " : "") + std::string("[") + c.section + "] " + c.key + " = " + num(c.value) + " " + c.unit +
-            " (" + o.text + "; with its default " + num(c.default_value) + " " + c.unit + " it is " +
-            num(c.imbalance) + ")";
+    hint += (n ? ", " : "") + std::string("[") + c.section + "] " + c.key + " = " + num4g(c.value) + " " + c.unit +
+            " (" + o.text + "; with its default " + num4g(c.default_value) + " " + c.unit + " it is " +
+            num4g(c.imbalance) + ")";
     // Only an input whose default at least halves the imbalance is what moved the
     // slider out of balance; one whose default makes it worse only shows the slope.
     if (c.imbalance <= 0.5 * now) {

@@ -160,7 +160,8 @@ CmlRailFile read_cml_rail(const std::filesystem::path& file) {
 
 // ---------------------------------------------------------------------------------
 
-namespace {
+// Named, not anonymous: the geometry's Impl (external linkage) holds them.
+namespace cml_rail_detail {
 // A rail edge carrying a wall profile, with the box of its band.
 struct WallEdge {
   std::size_t rail, edge, wall;
@@ -169,6 +170,10 @@ struct WallEdge {
   Pt normal;     // its outward unit normal
   Box reach;     // the edge's box grown by the profile's extent: a cheap first test
 };
+}  // namespace cml_rail_detail
+using cml_rail_detail::WallEdge;
+
+namespace {
 
 // Where the offset lines n_a.p = c_a and n_b.p = c_b meet; `fallback` when they are
 // (nearly) parallel.

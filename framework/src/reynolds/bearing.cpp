@@ -90,10 +90,18 @@ std::vector<std::size_t> every_other(std::size_t n) {
   return idx;
 }
 
+}  // namespace
+
+// Named, not anonymous: the solver's stages (external linkage) hold one.
+namespace bearing_detail {
 struct Interp {
   std::vector<std::uint32_t> i0;
   std::vector<double> w;  // weight of i0 + 1
 };
+}  // namespace bearing_detail
+using bearing_detail::Interp;
+
+namespace {
 
 Interp interpolation(const std::vector<double>& coarse, const std::vector<double>& fine) {
   Interp t;

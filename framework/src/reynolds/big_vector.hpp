@@ -50,4 +50,10 @@ struct HugePageAllocator {
 template <class T>
 using BigVector = std::vector<T, HugePageAllocator<T>>;
 
+// v resized to n unless it has that size already: work arrays kept between solves.
+template <class V>
+void fit(V& v, std::size_t n) {
+  if (v.size() != n) v.resize(n);
+}
+
 }  // namespace hdisim::reynolds

@@ -16,11 +16,6 @@ namespace hdisim::reynolds::multigrid_detail {
 
 using Index = std::int32_t;
 
-template <class V>
-void fit(V& v, std::size_t n) {
-  if (v.size() != n) v.resize(n);
-}
-
 // Compressed rows, each with the couplings to lower-numbered nodes first (up to
 // mid[i]): a forward sweep from zero reads only those, and the residual it leaves
 // only the others.

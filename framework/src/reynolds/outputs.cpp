@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "hdisim/core/disk_velocity.hpp"
+#include "big_vector.hpp"
 
 namespace hdisim::reynolds {
 
@@ -17,11 +18,6 @@ OutputWork::OutputWork(const Grid& grid, const DiskMotion& disk) {
 }
 
 namespace {
-
-template <class V>
-void fit(V& v, std::size_t n) {
-  if (v.size() != n) v.resize(n);
-}
 
 // dp/dc at node k of a line with spacing c: second-order central difference on the
 // non-uniform grid, one-sided at the ends, as weights of (p[k-1], p[k], p[k+1]).
