@@ -1,6 +1,7 @@
 // The optimisation loop on the 41^2 micro-trailing-pad slider out of contact: it finds
 // the preload that flies the slider at a given minimum spacing (against bisection),
-// records a failed evaluation as infeasible, and resumes to the same result.
+// records a failed evaluation as infeasible (and goes on past one), and resumes to the
+// same result.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,6 +91,43 @@ TEST(DesignRun, AFailedEvaluationIsRecordedAsInfeasible) {
   EXPECT_NE(csv.find(",0,"), std::string::npos);  // feasible_1 = 0
   EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;
   EXPECT_NE(progress.str().find("cause: steady: "), std::string::npos) << progress.str();
+}
+
+TEST(DesignRun, AFailedFirstPointDoesNotHoldDirectBack) {
+  // DIRECT-L's first point is the box's centre; here 0.255 N, which has no equilibrium
+  // (the test above). It must not look better than the designs found after it: the
+  // search goes on to the preload that flies at 8 nm, near the lower bound.
+  const fs::path dir = fresh_dir("failed_centre");
+  auto reg = registry();
+  std::string text = kPreloadDesign;
+  text.replace(text.find("upper = 0.020"), 13, "upper = 0.500");
+  text += "scale = 0.1e-9\n";  // designs away from 8 nm score far above 10, the old failure score
+  const auto d = hdisim::design::load_design(write_design(dir, "algorithm = \"direct_l\"\nmax_evaluations = 40", text), reg);
+  double lo = 0.010, hi = 0.020;  // bisection, as in the first test
+  for (int k = 0; k < 10; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, dir / "scratch");
+    ASSERT_TRUE(e.ok) << e.cause;
+    (e.outputs[0] > 8e-9 ? lo : hi) = mid;
+  }
+  const double bisected = 0.5 * (lo + hi);
+  std::ostringstream progress;
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  ASSERT_FALSE(r.evaluations.empty());
+  EXPECT_FALSE(r.evaluations[0].ok) << progress.str();
+  // With a failure scored at 10 (below every design here), 7 of the 40 fell within 2 % of
+  // the range of the centre and 17 failed; scored above every design, 1 and 10.
+  int near_centre = 0, failed = 0;
+  for (const auto& ev : r.evaluations) {
+    near_centre += std::abs(ev.x[0] - 0.255) < 0.02 * 0.49;
+    failed += !ev.ok;
+  }
+  EXPECT_LE(near_centre, 2) << progress.str();
+  EXPECT_LE(failed, 12) << progress.str();
+  ASSERT_GE(r.best, 0);
+  EXPECT_NEAR(r.evaluations[std::size_t(r.best)].x[0], bisected, 0.01 * bisected) << progress.str();
 }
 
 TEST(DesignRun, ResumeAfterAnInterruptionGivesTheSameRowsAndBest) {

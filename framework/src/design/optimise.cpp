@@ -29,6 +29,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a failed evaluation scores. DIRECT and Nelder-Mead only compare merits, so it is
+// a value above any a design reaches: at 10 x the largest merit before it, a failure
+// early in a search (the box's centre is DIRECT's first point) scored below the
+// designs found later, and DIRECT-L then refined the box around it (measured: 263 of
+// 613 evaluations within 1e-5 of each range from a failed centre). BOBYQA and COBYLA fit models to
+// the values, which one huge value would wreck, so there it stays 10 x the largest.
+double failed_merit(const std::string& algorithm, double largest_merit) {
+  if (algorithm == "direct" || algorithm == "direct_l" || algorithm == "nelder_mead") return 1e30;
+  return 10 * largest_merit;
+}
+
 std::string csv_field(const std::string& s) {
   std::string flat = s;
   for (char& c : flat)
@@ -100,7 +111,7 @@ struct Loop {
   std::size_t replayed = 0;
   std::vector<Evaluation> evals;
   int best = -1;
-  double largest_merit = 1;  // of the evaluations that ran: a failed one scores 10 x this
+  double largest_merit = 1;  // |merit| of the evaluations that ran (failed_merit)
   nlopt_opt opt = nullptr;
   std::exception_ptr error;
   bool budget_spent = false;
@@ -184,7 +195,7 @@ struct Loop {
         for (double v : e.violations) penalty += v * v;
       e.merit = e.objective + d.penalty * penalty;
     } else {
-      e.merit = 10 * largest_merit;
+      e.merit = failed_merit(d.algorithm, largest_merit);
     }
     if (e.ok && std::isfinite(e.merit)) largest_merit = std::max(largest_merit, std::abs(e.merit));
     if (!from_file) append(e);
