@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/fresh_dir.hpp"
 #include "hdisim/io/hdf5_file.hpp"
 
 namespace cli_test {
@@ -20,14 +21,7 @@ inline const std::filesystem::path kFixturePlugins = std::filesystem::path(HDISI
 // The shipped main-job config.
 inline const std::string kFemtoConfig = std::string(HDISIM_SOURCE_DIR) + "/configs/femto_mtp.toml";
 
-// A folder of this test process, <tmp>/hdisim_<name>_<pid>, removed first (and
-// created again when `create`): a test's own scratch space.
-inline std::filesystem::path fresh_dir(const std::string& name, bool create = false) {
-  const auto d = std::filesystem::temp_directory_path() / ("hdisim_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(d);
-  if (create) std::filesystem::create_directories(d);
-  return d;
-}
+using test_support::fresh_dir;
 
 struct Result {
   int exit_code = -1;

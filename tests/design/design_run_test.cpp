@@ -31,6 +31,20 @@ std::string without_wall_time(const std::string& row) {
   return r;
 }
 
+// The preload that flies at 8 nm, by bisection on [0.010, 0.020] N (the minimum
+// spacing falls as the preload grows): `steps` halvings, to 0.01 / 2^steps N.
+void bisect_preload(const hdisim::design::Design& d, hdisim::PluginRegistry& reg, const fs::path& scratch, int steps,
+                    double& bisected) {
+  double lo = 0.010, hi = 0.020;
+  for (int k = 0; k < steps; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, scratch);
+    ASSERT_TRUE(e.ok) << e.cause;
+    (e.outputs[0] > 8e-9 ? lo : hi) = mid;
+  }
+  bisected = 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
@@ -38,15 +52,8 @@ TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
   auto reg = registry();
   const auto d = hdisim::design::load_design(
       write_design(dir, "algorithm = \"cobyla\"\nmax_evaluations = 15", kPreloadDesign), reg);
-  // Bisection on the preload: the minimum spacing falls as the preload grows.
-  double lo = 0.010, hi = 0.020;
-  for (int k = 0; k < 12; ++k) {  // to 0.01 / 4096 N, well inside the 0.5 % asked
-    const double mid = 0.5 * (lo + hi);
-    const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, dir / "scratch");
-    ASSERT_TRUE(e.ok) << e.cause;
-    (e.outputs[0] > 8e-9 ? lo : hi) = mid;
-  }
-  const double bisected = 0.5 * (lo + hi);
+  double bisected = 0;
+  ASSERT_NO_FATAL_FAILURE(bisect_preload(d, reg, dir / "scratch", 12, bisected));  // well inside the 0.5 % asked
   std::ostringstream progress;
   hdisim::design::RunOptions options;
   options.plots = false;
@@ -103,14 +110,8 @@ TEST(DesignRun, AFailedFirstPointDoesNotHoldDirectBack) {
   text.replace(text.find("upper = 0.020"), 13, "upper = 0.500");
   text += "scale = 0.1e-9\n";  // designs away from 8 nm score far above 10, the old failure score
   const auto d = hdisim::design::load_design(write_design(dir, "algorithm = \"direct_l\"\nmax_evaluations = 40", text), reg);
-  double lo = 0.010, hi = 0.020;  // bisection, as in the first test
-  for (int k = 0; k < 10; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    const Evaluation e = hdisim::design::evaluate(d, reg, {mid}, dir / "scratch");
-    ASSERT_TRUE(e.ok) << e.cause;
-    (e.outputs[0] > 8e-9 ? lo : hi) = mid;
-  }
-  const double bisected = 0.5 * (lo + hi);
+  double bisected = 0;
+  ASSERT_NO_FATAL_FAILURE(bisect_preload(d, reg, dir / "scratch", 10, bisected));
   std::ostringstream progress;
   hdisim::design::RunOptions options;
   options.plots = false;

@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "../support/fresh_dir.hpp"
+
 namespace study_test {
 
 namespace fs = std::filesystem;
@@ -30,12 +32,7 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-inline fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("hdisim_study_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+inline fs::path fresh_dir(const std::string& name) { return test_support::fresh_dir("study_test_" + name, true); }
 
 struct Result {
   int exit_code = -1;

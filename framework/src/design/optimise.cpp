@@ -33,8 +33,9 @@ namespace {
 // a value above any a design reaches: at 10 x the largest merit before it, a failure
 // early in a search (the box's centre is DIRECT's first point) scored below the
 // designs found later, and DIRECT-L then refined the box around it (measured: 263 of
-// 613 evaluations within 1e-5 of each range from a failed centre). BOBYQA and COBYLA fit models to
-// the values, which one huge value would wreck, so there it stays 10 x the largest.
+// 613 evaluations within 1e-5 of each range from a failed centre). BOBYQA and COBYLA
+// fit models to the values, which one huge value would wreck: there it stays 10 x the
+// largest.
 double failed_merit(const std::string& algorithm, double largest_merit) {
   if (algorithm == "direct" || algorithm == "direct_l" || algorithm == "nelder_mead") return 1e30;
   return 10 * largest_merit;
