@@ -155,3 +155,23 @@ TEST(DesignFile, AnOutputFolderThatIsAFileIsRefusedWhereItWasNamed) {
         << e.what();
   }
 }
+
+// The system shall keep the design files it ships valid: each of configs/designs loads
+// with every check short of a solve (keys, outputs, the base config with [set] and
+// every variable at its start and bounds, every ABS key against its ABS file).
+TEST(DesignFile, TheShippedDesignFilesLoad) {
+  auto reg = registry();
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(HDISIM_SOURCE_DIR) / "configs" / "designs")) {
+    if (e.path().extension() != ".toml") continue;
+    ++files;
+    try {
+      const auto d = hdisim::design::load_design(e.path(), reg);
+      EXPECT_FALSE(d.variables.empty()) << e.path();
+      EXPECT_FALSE(d.outputs().empty()) << e.path();
+    } catch (const hdisim::ConfigError& err) {
+      ADD_FAILURE() << err.what();
+    }
+  }
+  EXPECT_GE(files, 3);
+}

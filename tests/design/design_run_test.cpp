@@ -165,3 +165,26 @@ TEST(DesignRun, ResumeAfterAnInterruptionGivesTheSameRowsAndBest) {
   ASSERT_EQ(again.size(), rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(without_wall_time(again[k]), without_wall_time(rows[k]));
 }
+
+// The system shall write a best config that runs from its output folder when [set]
+// names a file relative to the base config (an ABS beside it): the override's path is
+// re-pointed as the config's own paths are (it once stayed relative to the base
+// config's folder and the best config could not find its ABS).
+TEST(DesignRun, TheBestConfigFindsAFileThatSetNamed) {
+  const fs::path dir = fresh_dir("set_path");
+  fs::create_directories(dir / "abs");
+  fs::copy_file(fs::path(HDISIM_SOURCE_DIR) / "configs/abs/femto_mtp_100um.toml", dir / "abs" / "pad.toml");
+  auto reg = registry();
+  const auto d = hdisim::design::load_design(
+      write_design(dir, "algorithm = \"cobyla\"\nmax_evaluations = 2",
+                   std::string("[set]\nslider.abs = \"abs/pad.toml\"\n\n") + kPreloadDesign),
+      reg);
+  std::ostringstream progress;
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  ASSERT_GE(r.best, 0) << progress.str();
+  auto reg2 = registry();
+  const auto again = hdisim::load_config(hdisim::run_schema(), dir / "out" / "best_config.toml", {}, reg2);
+  EXPECT_EQ(fs::canonical(again.resolve(again.section("slider").string("abs"))), fs::canonical(dir / "abs" / "pad.toml"));
+}

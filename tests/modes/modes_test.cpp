@@ -276,5 +276,33 @@ TEST(Modes, TheSameCaseGivesTheSameModes) {
   EXPECT_LE(runs[0].analysis.film_shifts, 6);
 }
 
+// The system shall report as slider modes only roots whose residue in the slider's
+// receptance marks them as such (about 1), not the film's relaxation roots that couple
+// to the heave-pitch motion on fine grids with residues of 0.1-0.2. On this 40 um pad at
+// 257^2 one of those sits at 333 kHz with zeta 0.27 and residue 0.13; with the cut at
+// 0.1 (before 2026-12-25) it was named "second pitch" ahead of the real one at 434 kHz.
+TEST(Modes, TheFilmsRelaxationRootsAreNotNamedAsModes) {
+  HDISIM_RELEASE_ONLY();
+  PluginRegistry registry = builtin_registry();
+  const std::string src = HDISIM_SOURCE_DIR;
+  const RunConfig config = load_config(run_schema(), src + "/configs/femto_mtp.toml",
+                                       {"slider.abs=\"" + src + "/tests/data/narrow_pad_mtp.toml\"", "grid.nx=257",
+                                        "grid.ny=257", "suspension.preload_N=8.66e-3",
+                                        "suspension.load_x_offset_m=-76e-6", "output.plots=false"},
+                                       registry);
+  SliderCase c = make_case(config, registry, CaseUse::dynamic);
+  const ModesRun r = run_modes(c, config);
+  const Mode* second = nullptr;
+  for (const Mode& m : r.analysis.modes) {
+    std::printf("%-14s %9.4g kHz zeta %8.4f residue %.3f\n", m.name.c_str(), m.frequency_Hz * 1e-3, m.damping_ratio,
+                m.residue);
+    EXPECT_GT(m.residue, 0.9) << m.name;
+    if (m.name == "second pitch") second = &m;
+  }
+  ASSERT_NE(second, nullptr);
+  EXPECT_NEAR(second->frequency_Hz, 433.8e3, 0.01 * 433.8e3);
+  EXPECT_LT(std::abs(second->damping_ratio), 0.02);  // nearly neutral; the relaxation root had 0.27
+}
+
 }  // namespace
 }  // namespace hdisim

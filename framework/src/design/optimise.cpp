@@ -291,8 +291,12 @@ void write_best(const Design& d, const Evaluation& best, int index, const fs::pa
   const TextFile f = read_text_file(d.config);
   if (!f.ok()) throw std::runtime_error("cannot read " + d.config.string() + ": " + f.error);
   toml::table root = config_detail::parse_toml(f.text, d.config.string());
+  config_detail::Diagnostics diag(d.file.string());
+  // [set]'s paths are relative to the base config's folder, as the config's own are:
+  // both move to the output folder's point of view together.
+  config_detail::apply_overrides(root, d.fixed, diag);
   repoint_paths(root, d.config.parent_path(), dir);
-  std::vector<std::string> sets = d.fixed;
+  std::vector<std::string> sets;
   bool abs = false;
   for (std::size_t i = 0; i < d.variables.size(); ++i)
     for (const auto& t : d.variables[i].targets) {
@@ -303,11 +307,11 @@ void write_best(const Design& d, const Evaluation& best, int index, const fs::pa
     std::ofstream(dir / "best_abs.toml") << abs_text_at(d, best.x);
     sets.push_back("slider.abs=\"best_abs.toml\"");
   }
-  config_detail::Diagnostics diag(d.file.string());
   config_detail::apply_overrides(root, sets, diag);
   std::ostringstream s;
   s << "# The best design of hdisim design " << d.file.filename().string() << " (evaluation " << index + 1
     << " of design.csv, merit " << number(best.merit) << "):\n# " << d.config.filename().string() << " with\n";
+  for (const auto& o : d.fixed) s << "#   --set " << o << "\n";
   for (const auto& o : sets) s << "#   --set " << o << "\n";
   s << root << "\n";
   std::ofstream(dir / "best_config.toml") << s.str();

@@ -17,7 +17,9 @@ struct ModesOptions {
   std::array<bool, 6> dofs{true, true, true, true, true, true};  // SixDof order: z, pitch, roll, x, y, yaw
   std::string at = "steady";              // "steady" or "attitude" ([attitude])
   double tolerance = 1e-4;                // the film's reduced model: relative residual
-  double min_participation = 0.1;         // modes below it are the film's own, not the slider's
+  // A slider mode's residue is 0.95-1.05; on grids of 257^2 and finer the film's own
+  // relaxation roots reach 0.10-0.18 (docs/physics/modes.md), so the cut sits between.
+  double min_participation = 0.5;
   double max_damping_ratio = 0.3;         // more damped roots are relaxation, not oscillation
 
   // [modes]: one declaration per key (ParamTable; defaults are the initializers above).
