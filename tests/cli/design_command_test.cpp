@@ -21,8 +21,7 @@ fs::path write_design(const fs::path& dir, const std::string& variable_extra = "
 }  // namespace
 
 TEST(DesignCommand, ABadDesignFileIsRefusedWithItsLine) {
-  const fs::path dir = fs::temp_directory_path() / ("hdisim_design_cli_bad_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = cli_test::fresh_dir("design_cli_bad");
   const fs::path file = write_design(dir, "strat = 0.015\n");
   const auto r = cli_test::run({"design", file.string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -33,8 +32,7 @@ TEST(DesignCommand, ABadDesignFileIsRefusedWithItsLine) {
 }
 
 TEST(DesignCommand, RunsRefusesToOverwriteAndResumes) {
-  const fs::path dir = fs::temp_directory_path() / ("hdisim_design_cli_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = cli_test::fresh_dir("design_cli");
   const fs::path file = write_design(dir);
   const std::string out = (dir / "out").string();
   const auto r = cli_test::run({"design", file.string(), "-o", out, "--cores", "1"});

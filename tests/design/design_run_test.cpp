@@ -45,6 +45,14 @@ void bisect_preload(const hdisim::design::Design& d, hdisim::PluginRegistry& reg
   bisected = 0.5 * (lo + hi);
 }
 
+// A whole design run, its progress into `progress`, without the convergence plot.
+hdisim::design::Outcome run_without_plots(const hdisim::design::Design& d, hdisim::PluginRegistry& reg,
+                                          std::ostringstream& progress) {
+  hdisim::design::RunOptions options;
+  options.plots = false;
+  return hdisim::design::run_design(d, reg, options, progress);
+}
+
 }  // namespace
 
 TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
@@ -55,9 +63,7 @@ TEST(DesignRun, FindsThePreloadOfAGivenSpacingAsBisectionDoes) {
   double bisected = 0;
   ASSERT_NO_FATAL_FAILURE(bisect_preload(d, reg, dir / "scratch", 12, bisected));  // well inside the 0.5 % asked
   std::ostringstream progress;
-  hdisim::design::RunOptions options;
-  options.plots = false;
-  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  const auto r = run_without_plots(d, reg, progress);
   ASSERT_GE(r.best, 0) << progress.str();
   const Evaluation& best = r.evaluations[std::size_t(r.best)];
   EXPECT_NEAR(best.x[0], bisected, 0.005 * bisected) << progress.str();
@@ -86,9 +92,7 @@ TEST(DesignRun, AFailedEvaluationIsRecordedAsInfeasible) {
   EXPECT_NE(e.cause.find("no equilibrium"), std::string::npos) << e.cause;
   EXPECT_FALSE(e.feasible());
   std::ostringstream progress;
-  hdisim::design::RunOptions options;
-  options.plots = false;
-  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  const auto r = run_without_plots(d, reg, progress);
   int failed = 0;
   for (const auto& ev : r.evaluations) failed += !ev.ok;
   EXPECT_GE(failed, 1) << progress.str();
@@ -113,9 +117,7 @@ TEST(DesignRun, AFailedFirstPointDoesNotHoldDirectBack) {
   double bisected = 0;
   ASSERT_NO_FATAL_FAILURE(bisect_preload(d, reg, dir / "scratch", 10, bisected));
   std::ostringstream progress;
-  hdisim::design::RunOptions options;
-  options.plots = false;
-  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  const auto r = run_without_plots(d, reg, progress);
   ASSERT_FALSE(r.evaluations.empty());
   EXPECT_FALSE(r.evaluations[0].ok) << progress.str();
   // With a failure scored at 10 (below every design here), 7 of the 40 fell within 2 % of
@@ -180,9 +182,7 @@ TEST(DesignRun, TheBestConfigFindsAFileThatSetNamed) {
                    std::string("[set]\nslider.abs = \"abs/pad.toml\"\n\n") + kPreloadDesign),
       reg);
   std::ostringstream progress;
-  hdisim::design::RunOptions options;
-  options.plots = false;
-  const auto r = hdisim::design::run_design(d, reg, options, progress);
+  const auto r = run_without_plots(d, reg, progress);
   ASSERT_GE(r.best, 0) << progress.str();
   auto reg2 = registry();
   const auto again = hdisim::load_config(hdisim::run_schema(), dir / "out" / "best_config.toml", {}, reg2);

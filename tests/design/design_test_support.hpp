@@ -3,12 +3,11 @@
 // written next to it.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "../support/fresh_dir.hpp"
 #include "hdisim/design/design.hpp"
 #include "hdisim/plugin/registry.hpp"
 
@@ -16,12 +15,7 @@ namespace design_test {
 
 namespace fs = std::filesystem;
 
-inline fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hdisim_design_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+inline fs::path fresh_dir(const std::string& name) { return test_support::fresh_dir("design_test_" + name, true); }
 
 inline fs::path write_base(const fs::path& dir) {
   const fs::path file = dir / "base.toml";
