@@ -175,3 +175,22 @@ TEST(DesignFile, TheShippedDesignFilesLoad) {
   }
   EXPECT_GE(files, 3);
 }
+
+// The system shall not leave the scratch folder of the checks that build the case
+// behind when they refuse a design file (here [set] names an ABS file that is not
+// there): it once stayed, out/check, with the ABS files of the variables' bounds in it.
+TEST(DesignFile, ARefusedDesignFileLeavesNoScratchFolder) {
+  const fs::path dir = fresh_dir("refused_scratch");
+  const fs::path file = write_design(dir, "algorithm = \"cobyla\"",
+                                     std::string("[set]\nslider.abs = \"nope.toml\"\n\n") + kPreloadDesign);
+  auto reg = registry();
+  try {
+    hdisim::design::load_design(file, reg);
+    ADD_FAILURE() << "no error";
+  } catch (const hdisim::ConfigError& e) {
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("nope.toml': no such file"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(dir / "design.toml"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "check"));
+}

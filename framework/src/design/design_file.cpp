@@ -464,9 +464,18 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
       v.start = b && *b >= v.lower && *b <= v.upper ? *b : 0.5 * (v.lower + v.upper);
     }
   }
-  // Every variable at its bounds and start, the others at their starts.
+  // The checks' scratch folder goes when they end, passed or refused (a refusal once
+  // left it behind, out/check).
   const fs::path scratch = d.output_dir / "check";
+  struct RemoveScratch {
+    fs::path dir;
+    ~RemoveScratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } remove_scratch{scratch};
   fs::create_directories(scratch);
+  // Every variable at its bounds and start, the others at their starts.
   std::vector<double> x0;
   for (const auto& v : d.variables) x0.push_back(v.start);
   check_case(load_at(d, registry, x0, scratch), registry);
@@ -482,7 +491,6 @@ Design load_design(const fs::path& file, PluginRegistry& registry, const std::st
                           name, d.variables[i].at.line, d.variables[i].at.column, "variable." + d.variables[i].name);
       }
     }
-  fs::remove_all(scratch);
   return d;
 }
 
