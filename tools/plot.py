@@ -298,7 +298,10 @@ def field(args):
         fail(f"{args.csv}: {cols[args.column].size} rows are not a {x.size} x {y.size} tensor grid")
     z = cols[args.column].reshape(len(y), len(x)) * args.scale
     mm = 1e3  # mm on the axes: sliders are a millimetre long
-    window = nonzero_window(x, y, z) if args.zoom_nonzero else None
+    if args.zoom_nonzero and args.diverging:
+        window = nonzero_window(x, y, np.where(np.abs(z) > 1e-2 * np.max(np.abs(z)), z, 0.0))
+    else:
+        window = nonzero_window(x, y, z) if args.zoom_nonzero else None
     if window:
         fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11.5, 5.6), dpi=110, gridspec_kw={"width_ratios": [1.6, 1]},
                                        layout="constrained")
@@ -312,6 +315,12 @@ def field(args):
         pad = abs(lo) * 0.5 if lo else 1.0
         norm = matplotlib.colors.Normalize(vmin=lo - pad, vmax=hi + pad)
         title = f"{title} (uniform: {lo:.4g})" if title else f"uniform: {lo:.4g}"
+    elif args.diverging:
+        top = max(abs(lo), abs(hi))
+        if args.log:
+            norm = matplotlib.colors.SymLogNorm(linthresh=top * 1e-3, vmin=-top, vmax=top, base=10)
+        else:
+            norm = matplotlib.colors.Normalize(vmin=-top, vmax=top)
     elif args.log:
         positive = z[z > 0]
         if lo > 0:
@@ -324,7 +333,8 @@ def field(args):
         # else: nothing positive, a linear scale says it best
     if norm is None:
         norm = matplotlib.colors.Normalize(vmin=lo, vmax=hi)
-    mesh = ax.pcolormesh(x * mm, y * mm, z, shading="nearest", cmap=args.cmap, norm=norm)
+    cmap = "RdBu_r" if args.diverging else args.cmap
+    mesh = ax.pcolormesh(x * mm, y * mm, z, shading="nearest", cmap=cmap, norm=norm)
     ax.set_aspect("equal")
     ax.set_xlabel("x from leading edge (mm)")
     ax.set_ylabel("y from centre line, +OD (mm)")
@@ -332,7 +342,7 @@ def field(args):
     if window:
         i0, i1, j0, j1 = window
         um = 1e6
-        zoom.pcolormesh(x[i0:i1] * um, y[j0:j1] * um, z[j0:j1, i0:i1], shading="nearest", cmap=args.cmap, norm=norm)
+        zoom.pcolormesh(x[i0:i1] * um, y[j0:j1] * um, z[j0:j1, i0:i1], shading="nearest", cmap=cmap, norm=norm)
         zoom.set_xlabel("x from leading edge (µm)")
         zoom.set_ylabel("y (µm)")
         zoom.set_title("zoom on the non-zero part (axes not to scale)", fontsize=9)
@@ -437,6 +447,7 @@ def parser():
     f.add_argument("--title", default="")
     f.add_argument("--label", default="")
     f.add_argument("--cmap", default="viridis")
+    f.add_argument("--diverging", action="store_true", help="signed field: colours symmetric about zero")
     f.add_argument("--scale", type=float, default=1.0, help="multiply values (1e9: m -> nm)")
     f.add_argument("--log", action="store_true", help="logarithmic colour scale (symmetric-log with values <= 0)")
     f.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true",

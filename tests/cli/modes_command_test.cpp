@@ -3,6 +3,7 @@
 // linearises about), and how it refuses bad [modes] values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -63,6 +64,33 @@ TEST(ModesCommand, WritesModesFilmCoefficientsAndPlotsAndPrintsTheTable) {
   EXPECT_NE(csv.find("C_pitch_pitch_N_m_s_rad"), std::string::npos);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 101);  // the header and [modes] points = 100
   EXPECT_TRUE(fs::exists(dir / "modes.png"));
+  // Where the film works on each air-bearing mode: by the ABS file's region names,
+  // summing to the film pressure's share, with a map per mode.
+  const std::vector<std::string> regions = {"leading taper", "leading step", "side step ID", "side step OD",
+                                            "leading pad",   "side rail ID", "side rail OD", "trailing step",
+                                            "trailing pad",  "base recess"};
+  int mapped = 0;
+  for (const auto& m : j["modes"]) {
+    if (!m.contains("film_pressure_by_region_1_s")) continue;
+    double sum = 0;
+    for (const auto& [k, v] : m["film_pressure_by_region_1_s"].items()) {
+      EXPECT_NE(std::find(regions.begin(), regions.end(), k), regions.end()) << k;
+      sum += v.get<double>();
+    }
+    const double film = m["growth_rate_shares_1_s"]["film pressure"];
+    EXPECT_NEAR(sum, film, 1e-9 * std::abs(film) + 1e-9) << m["name"];
+    const std::string name = m["name"];
+    if (name == "first pitch" || name == "roll" || name == "second pitch") {
+      std::string stem = name;
+      std::replace(stem.begin(), stem.end(), ' ', '_');
+      EXPECT_TRUE(fs::exists(dir / ("mode_" + stem + "_work.png"))) << stem;
+      ++mapped;
+    }
+  }
+  EXPECT_GE(mapped, 2);
+  const std::string work = slurp(dir / "mode_work.csv");
+  EXPECT_NE(work.find("first_pitch_growth_1_s_m2"), std::string::npos);
+  EXPECT_NE(r.out.find("film work map"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
 

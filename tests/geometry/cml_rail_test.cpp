@@ -174,6 +174,27 @@ TEST(CmlRail, NativeAbsAsRailsAgreesNodeByNode) {
   EXPECT_GT(on_edges, 1000u);  // the check includes nodes on the edges
 }
 
+// The system shall name a CML rail geometry's parts "rail N" in file order, as the
+// native regions they were written from are ordered.
+TEST(CmlRail, NamesTheRailOnTopAtAPoint) {
+  const auto file = test::source_dir() / "configs" / "abs" / "femto_mtp_100um.toml";
+  const AbsShape shape = read_abs_toml(file, 0.85e-3, 0.70e-3);
+  const AbsGeometry native(shape);
+  const CmlRailGeometry cml(parse_cml_rail(write_cml_rail(cml_rail_from(shape, 0.23e-3, {}, "exported")), "Rail.dat"));
+  int checked = 0;
+  for (double x : line(0.005e-3, 0.845e-3, 41))
+    for (double y : line(-0.345e-3, 0.345e-3, 41)) {
+      const std::string n = native.region_at(x, y);
+      std::string expected = "base recess";
+      for (std::size_t k = 0; k < shape.regions.size(); ++k)
+        if (shape.regions[k].name == n) expected = "rail " + std::to_string(k + 1);
+      EXPECT_EQ(cml.region_at(x, y), expected) << x << " " << y;
+      checked += expected != "base recess";
+    }
+  EXPECT_GT(checked, 500);
+  EXPECT_EQ(cml.region_at(0.78e-3, 0.0), "rail " + std::to_string(shape.regions.size()));  // the trailing pad
+}
+
 TEST(CmlRail, RampWhoseFirstVertexCmlWouldDropIsRefused) {
   AbsShape s;
   s.length_m = 1e-3;

@@ -43,6 +43,19 @@ TEST(NativeAbs, PaintsRegionsInOrderOverTheBaseRecess) {
   EXPECT_EQ(g.shape().regions[1].name, "step");
 }
 
+// The system shall name the ABS region at a point (for reports split by region): the
+// last painted one there, "region N" for an unnamed one, "base recess" off every region.
+TEST(NativeAbs, NamesTheRegionOnTopAtAPoint) {
+  const AbsGeometry g = parse(kTwoRegions);
+  EXPECT_EQ(g.region_at(0.05e-3, 0.0), "base recess");
+  EXPECT_EQ(g.region_at(0.2e-3, 0.0), "pad");
+  EXPECT_EQ(g.region_at(0.45e-3, 0.0), "step");  // painted over the pad
+  EXPECT_EQ(g.region_at(0.45e-3, 0.15e-3), "pad");
+  std::string unnamed = kTwoRegions;
+  unnamed.erase(unnamed.find("name = \"step\"\n"), std::string("name = \"step\"\n").size());
+  EXPECT_EQ(parse(unnamed).region_at(0.45e-3, 0.0), "region 2");
+}
+
 TEST(NativeAbs, FeatureLinesAreTheStepEdges) {
   const AbsGeometry g = parse(kTwoRegions);
   EXPECT_EQ(g.feature_x_m(), (std::vector<double>{0.1e-3, 0.4e-3, 0.5e-3, 0.6e-3}));

@@ -93,6 +93,29 @@ plots = false
   EXPECT_TRUE(md.stable());
   ASSERT_EQ(md.shares.size(), 3u);  // film pressure, air shear, suspension (no damper)
   EXPECT_NEAR(md.shares[0].growth_rate_1_s / md.growth_rate_1_s, 1.0, 1e-6);
+
+  // Where the film takes the energy out: per unit area, -3 mu x (L - x) / (m h^3)
+  // for the incompressible squeeze pressure -6 mu zdot x (L - x) / h^3 (less the short
+  // edges' correction, 0.4 % at the centre line), summing to the film's share.
+  const Grid& g = a.c.grid();
+  ASSERT_EQ(md.film_pressure_work_1_s.size(), g.nx() * g.ny());
+  double total = 0;
+  for (double v : md.film_pressure_work_1_s) total += v;
+  EXPECT_NEAR(total / md.shares[0].growth_rate_1_s, 1.0, 1e-9);
+  const std::size_t jc = g.ny() / 2;
+  ASSERT_NEAR(g.y_m[jc], 0.0, 1e-12);
+  double worst = 0;
+  for (std::size_t i = g.nx() / 5; i <= 4 * g.nx() / 5; ++i) {
+    const double x = g.x_m[i];
+    double p = x * (L - x);
+    for (int n = 1; n < 40; n += 2)
+      p -= 8 * L * L / std::pow(n * M_PI, 3) * std::sin(n * M_PI * x / L) / std::cosh(n * M_PI * B / (2 * L));
+    const double expected = -3 * mu * p / (m * h * h * h);
+    const double got = md.film_pressure_work_1_s[jc * g.nx() + i] / g.area_m2[jc * g.nx() + i];
+    worst = std::max(worst, std::abs(got / expected - 1));
+  }
+  std::printf("film work on the centre line against the closed form: worst %.2e\n", worst);
+  EXPECT_LT(worst, 5e-3);
 }
 
 // The micro-trailing-pad slider out of contact (1.5 g) on a 41 x 41 grid: its first

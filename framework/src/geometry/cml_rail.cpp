@@ -367,6 +367,18 @@ CmlRailGeometry::CmlRailGeometry(CmlRailFile file) : f_(std::move(file)), impl_(
 CmlRailGeometry::~CmlRailGeometry() = default;
 CmlRailGeometry::CmlRailGeometry(CmlRailGeometry&&) noexcept = default;
 
+std::string CmlRailGeometry::region_at(double x, double y_slider) const {
+  const Impl& m = *impl_;
+  const double y = y_slider + 0.5 * f_.width_m;
+  const long cell = m.bins.cell(x, y);
+  const std::uint32_t p0 = cell < 0 ? 0 : m.bins.poly_start[cell], p1 = cell < 0 ? 0 : m.bins.poly_start[cell + 1];
+  for (std::uint32_t q = p0; q < p1; ++q) {
+    const std::size_t k = m.bins.polys[q];
+    if (m.polys[k].contains(x, y)) return "rail " + std::to_string(k + 1);
+  }
+  return "base recess";
+}
+
 double CmlRailGeometry::depth_cml_m(double x, double y) const {
   const Impl& m = *impl_;
   double d = f_.base_depth_m;

@@ -349,6 +349,13 @@ double AbsGeometry::depth_m(double x, double y) const {
   return d;
 }
 
+std::string AbsGeometry::region_at(double x, double y) const {
+  for (std::size_t k = impl_->polys.size(); k-- > 0;)
+    if (impl_->polys[k].contains(x, y))
+      return shape_.regions[k].name.empty() ? "region " + std::to_string(k + 1) : shape_.regions[k].name;
+  return "base recess";
+}
+
 std::vector<double> AbsGeometry::feature_x_m() const {
   geometry_detail::FeatureLines f(shape_.length_m, shape_.width_m);
   for (const auto& p : impl_->polys) f.add_polygon(p, 0.0);

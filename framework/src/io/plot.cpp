@@ -49,11 +49,12 @@ std::filesystem::path tools_dir() {
 
 bool plot_field(const std::filesystem::path& csv, const std::string& column, const std::filesystem::path& png,
                 const std::string& title, const std::string& label, double scale, bool log_colour,
-                bool zoom_nonzero) {
+                bool zoom_nonzero, bool diverging) {
   std::vector<std::string> args{"field", csv.string(), "--column", column, "--out", png.string(),
                                 "--title", title, "--label", label, "--scale", number(scale)};
   if (log_colour) args.push_back("--log");
   if (zoom_nonzero) args.push_back("--zoom-nonzero");
+  if (diverging) args.push_back("--diverging");
   return run_plot(args);
 }
 

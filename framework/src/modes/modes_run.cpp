@@ -1,5 +1,6 @@
 #include "hdisim/modes/modes_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +26,58 @@ io::Json matrix(const Matrix6d& A) {
   return io::Json::array(rows);
 }
 
+// "down-track (x)" -> "down-track_x": a CSV column and file name.
+std::string slug(const std::string& name) {
+  std::string out;
+  for (char ch : name) {
+    if (ch == '(' || ch == ')') continue;
+    out += ch == ' ' ? '_' : ch;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<ModeShare> film_work_by_region(const Mode& m, const SliderCase& c) {
+  const Grid& g = c.grid();
+  if (!c.geometry || m.film_pressure_work_1_s.size() != g.nx() * g.ny()) return {};
+  std::vector<ModeShare> out;
+  for (std::size_t j = 0; j < g.ny(); ++j)
+    for (std::size_t i = 0; i < g.nx(); ++i) {
+      const double v = m.film_pressure_work_1_s[j * g.nx() + i];
+      if (v == 0) continue;
+      const std::string name = c.geometry->region_at(g.x_m[i], g.y_m[j]);
+      if (name.empty()) return {};
+      auto it = std::find_if(out.begin(), out.end(), [&](const ModeShare& s) { return s.physics == name; });
+      if (it == out.end()) out.push_back({name, v});
+      else it->growth_rate_1_s += v;
+    }
+  std::stable_sort(out.begin(), out.end(), [](const ModeShare& a, const ModeShare& b) {
+    return std::abs(a.growth_rate_1_s) > std::abs(b.growth_rate_1_s);
+  });
+  return out;
+}
+
+std::vector<std::string> write_mode_work(const std::filesystem::path& file, const ModalAnalysis& a, const SliderCase& c) {
+  const Grid& g = c.grid();
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;
+  for (const Mode& m : a.modes) {
+    if (m.film_pressure_work_1_s.size() != g.nx() * g.ny()) {
+      names.emplace_back();
+      continue;
+    }
+    std::vector<double> v(m.film_pressure_work_1_s.size());
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = m.film_pressure_work_1_s[k] / g.area_m2[k];
+    names.push_back(slug(m.name) + "_growth_1_s_m2");
+    values.push_back(std::move(v));
+  }
+  std::vector<io::Column> cols;
+  for (std::size_t k = 0, q = 0; k < names.size(); ++k)
+    if (!names[k].empty()) cols.push_back({names[k], values[q++]});
+  if (!cols.empty()) io::write_field_csv(file, g, cols);
+  return names;
+}
 
 ModesRun run_modes(SliderCase& c, const RunConfig& config) {
   ModesRun r;
@@ -89,6 +141,12 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
     io::Json shares;
     for (const auto& s : m.shares) shares.set(s.physics, s.growth_rate_1_s);
     mj.set("growth_rate_shares_1_s", shares);
+    const auto regions = film_work_by_region(m, c);
+    if (!regions.empty()) {
+      io::Json by;
+      for (const auto& s : regions) by.set(s.physics, s.growth_rate_1_s);
+      mj.set("film_pressure_by_region_1_s", by);
+    }
     if (!m.without.empty()) {
       io::Json w;
       for (const auto& s : m.without) w.set(s.physics, std::isfinite(s.growth_rate_1_s) ? io::Json(s.growth_rate_1_s) : io::Json(nullptr));
@@ -169,6 +227,19 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
     s += line;
   }
   s += "  " + a.verdict + "\n";
+  // Where the film drives each growing mode (or damps the least damped one least).
+  for (const Mode& m : a.modes) {
+    if (!m.unstable()) continue;
+    const auto regions = film_work_by_region(m, c);
+    if (regions.empty()) continue;
+    std::snprintf(line, sizeof line, "  %s: film pressure by ABS region (1/s):", m.name.c_str());
+    s += line;
+    for (std::size_t k = 0; k < regions.size() && k < 5; ++k) {
+      std::snprintf(line, sizeof line, "%s %s %+.3g", k ? "," : "", regions[k].physics.c_str(), regions[k].growth_rate_1_s);
+      s += line;
+    }
+    s += "\n";
+  }
   std::snprintf(line, sizeof line,
                 "  film model: %d shifts, basis %d, tolerance %.0e; steady %.2f s, linearisation %.2f s, modes %.2f s\n",
                 a.film_shifts, a.film_basis, r.options.tolerance, r.steady_s, r.linearise_s, a.wall_s);

@@ -515,6 +515,8 @@ struct BearingSolver::Impl {
     auto m = std::make_unique<FilmResponse::Impl>();
     m->opt = o;
     m->n = nu;
+    m->node.assign(unode.begin(), unode.end());
+    m->grid_nodes = grid.nx() * grid.ny();
     // The steady Jacobian at the converged P, into buffers of its own (the Newton
     // work keeps its state for the next solve).
     lv.set_spacing(attitude, zs, opt.spacing_floor_m);

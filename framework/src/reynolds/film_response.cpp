@@ -390,6 +390,22 @@ FilmLoads FilmResponse::exact_loads(cd s) const {
   return m.loads_of(P);
 }
 
+std::vector<cd> FilmResponse::pressure_load_by_node(cd s, const Eigen::Vector3cd& a, const Eigen::Vector3cd& w) const {
+  const Impl& m = *impl_;
+  const Eigen::VectorXcd xa = m.reduced(s) * a;
+  Eigen::MatrixXd xs(m.r, 2);
+  xs.col(0) = xa.real();
+  xs.col(1) = xa.imag();
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(Eigen::Index(m.n), 2);
+  m.subtract_product(P, m.V(), -xs);
+  std::vector<cd> out(m.grid_nodes, cd(0.0));
+  for (std::size_t k = 0; k < m.n; ++k) {
+    const cd weight = w[0] * m.rows[0][k] + w[1] * m.rows[1][k] + w[2] * m.rows[2][k];
+    out[m.node[k]] = weight * cd(P(Eigen::Index(k), 0), P(Eigen::Index(k), 1));
+  }
+  return out;
+}
+
 double FilmResponse::residual(cd s) const { return impl_->residual(s); }
 void FilmResponse::add_shift(cd s) { impl_->add_shifts({s}); }
 bool FilmResponse::refine_at(cd s) { return impl_->refine(s); }

@@ -18,6 +18,8 @@ namespace hdisim {
 struct FilmResponse::Impl {
   FilmResponseOptions opt;
   std::size_t n = 0;                           // unknowns
+  std::vector<std::size_t> node;               // grid node of each unknown
+  std::size_t grid_nodes = 0;                  // nx * ny
   reynolds::Stencil5 J;                        // steady Jacobian dR/dP
   std::vector<double> D;                       // sigma A H per unknown (s)
   std::array<std::vector<double>, 3> Ra, G;    // dR/da and sigma A P dH/da per unit attitude

@@ -57,6 +57,9 @@ class AbsGeometry final : public RecessMap {
   // slider, sorted, merged within 0.1 um.
   std::vector<double> feature_x_m() const override;
   std::vector<double> feature_y_m() const override;
+  // The last painted region containing the point: its name, "region N" (1-based, file
+  // order) when it has none; "base recess" where no region covers.
+  std::string region_at(double x_m, double y_m) const override;
 
   const AbsShape& shape() const { return shape_; }
 

@@ -71,6 +71,9 @@ class CmlRailGeometry final : public RecessMap {
   // wall bands, slider frame, sorted, merged within 0.1 um.
   std::vector<double> feature_x_m() const override;
   std::vector<double> feature_y_m() const override;
+  // "rail N" (1-based, file order) for the rail on top at the point, else "base recess"
+  // (wall profiles are counted with their rail's recess).
+  std::string region_at(double x_m, double y_m) const override;
 
   const CmlRailFile& file() const { return f_; }
 

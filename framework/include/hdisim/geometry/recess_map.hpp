@@ -3,6 +3,7 @@
 // Implemented by the native TOML geometry, the CML rail importer and test shapes.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace hdisim {
@@ -18,6 +19,10 @@ class RecessMap {
   // nodes there. Coordinates in the slider frame, m.
   virtual std::vector<double> feature_x_m() const { return {}; }
   virtual std::vector<double> feature_y_m() const { return {}; }
+  // The name of the part of the ABS at a point, for reports split by region (the
+  // named region or rail on top there, or the base recess); empty when the shape has
+  // no named parts.
+  virtual std::string region_at(double /*x_m*/, double /*y_m*/) const { return {}; }
 };
 
 // A slider with no recess at all.

@@ -16,9 +16,11 @@ namespace hdisim::io {
 // drawn as such. `zoom_nonzero` adds a panel zoomed on where the field is non-zero
 // (a contact patch a few um long would be a sliver on the whole slider). Returns false
 // (after a warning on stderr) when the plot could not be made.
+// `diverging`: a signed field (a mode's film work) on a blue-white-red scale symmetric
+// about zero, its zoom on where |value| exceeds 1 % of the largest.
 bool plot_field(const std::filesystem::path& csv, const std::string& column,
                 const std::filesystem::path& png, const std::string& title, const std::string& label,
-                double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false);
+                double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false, bool diverging = false);
 
 // Time histories or any y-versus-x table: columns `ys` of a table CSV against `x`, in
 // display units by their SI suffix (nm, urad, mN, ms), scaled errors (`*_error_1`) as

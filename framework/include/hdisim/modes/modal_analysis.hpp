@@ -35,6 +35,10 @@ struct Mode {
   double film_residual = 0;              // the film model's relative residual at s
   std::vector<ModeShare> shares;         // every physics' part of the growth rate
   std::vector<ModeShare> without;        // the growth rate with one physics removed (unstable modes)
+  // The film pressure's share of the growth rate, node by node (1/s, row-major over
+  // the grid; it sums to shares' "film pressure"): where the gas pumps energy into
+  // the mode (> 0) or takes it out. Empty without a film.
+  std::vector<double> film_pressure_work_1_s;
   // Neutral: |Re s| below 1e-9 |s|, a mode nothing damps (a suspension spring without
   // its damper): neither stable nor growing.
   bool neutral() const { return std::abs(growth_rate_1_s) <= 1e-9 * std::abs(s); }

@@ -52,6 +52,13 @@ class FilmResponse {
   FilmLoads loads(std::complex<double> s) const;
   // The same from one full complex solve at s (checks; costs a factorisation).
   FilmLoads exact_loads(std::complex<double> s) const;
+  // Where the film's pressure load goes, node by node: for attitude amplitudes `a` at
+  // s (reduced model), sum_r weights_r dL_r at every grid node (row-major, nx * ny),
+  // dL_r the node's part of the pressure load row r (load, mx, my: rows 0-2 of
+  // FilmLoads, its complex amplitude). Summed over the nodes it is weights . (loads(s)
+  // a)[0:3]. Nodes whose pressure is fixed (the outer edges) hold 0.
+  std::vector<std::complex<double>> pressure_load_by_node(std::complex<double> s, const Eigen::Vector3cd& a,
+                                                          const Eigen::Vector3cd& weights) const;
   // Largest relative residual ||(J + sD) P_r + (R_a + sG)|| / ||R_a + sG|| of the
   // reduced solutions (the three attitude columns) in the full equations.
   double residual(std::complex<double> s) const;
