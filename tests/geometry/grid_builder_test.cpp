@@ -90,6 +90,51 @@ TEST(GridBuilder, UserBandsAreRefinedByTheirFactor) {
   EXPECT_LE(max_neighbour_ratio(g.y_m), 1.2 * (1 + 1e-6));
 }
 
+// The system shall make the spacing at an edge line (a pad's trailing edge) the
+// absolute edge_spacing_m, growing away from it by at most growth_ratio, with the node
+// count kept; the line, a feature, stays midway between its two nodes.
+TEST(GridBuilder, EdgeLinesGetTheirAbsoluteSpacing) {
+  GridSpec spec;
+  spec.nx = 257;
+  spec.ny = 65;
+  spec.edge_x_m = {0.83e-3};
+  spec.edge_spacing_m = 5e-9;
+  const Grid g = build_grid(Lines({0.72e-3, 0.83e-3}, {}), spec);
+  expect_valid(g.x_m, 257, 0.0, 1e-3);
+  const std::size_t i = std::size_t(std::upper_bound(g.x_m.begin(), g.x_m.end(), 0.83e-3) - g.x_m.begin()) - 1;
+  EXPECT_NEAR(0.5 * (g.x_m[i] + g.x_m[i + 1]), 0.83e-3, 1e-15);
+  // Alignment may stretch the edge cell by up to half its neighbours' difference.
+  EXPECT_NEAR((g.x_m[i + 1] - g.x_m[i]) / 5e-9, 1.0, 0.15);
+  EXPECT_LE(max_neighbour_ratio(g.x_m), 1.2 * 1.2);
+  // 2 um away the cells have grown by the ratio, not jumped: about 0.2 * 2 um.
+  EXPECT_LT(spacing_at(g.x_m, 0.832e-3), 0.5e-6);
+  EXPECT_GT(spacing_at(g.x_m, 0.832e-3), 0.2e-6);
+  spec.edge_x_m.clear();
+  const Grid plain = build_grid(Lines({0.72e-3, 0.83e-3}, {}), spec);
+  EXPECT_GT(spacing_at(plain.x_m, 0.8301e-3), 100 * 5e-9);  // without the line: a feature's uniform/4
+}
+
+TEST(GridSpec, EdgeLinesNeedASpacingAndTheSlider) {
+  Params p = Params::defaults(GridSpec::params());
+  p.set("edge_x_m", std::vector<double>{0.83e-3});
+  try {
+    GridSpec::from(p);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "[grid] edge_x_m names 1 line(s) but edge_spacing_m is 0; give the spacing there in m "
+                           "(5e-9 resolves a pad's trailing edge at 0.5 nm)");
+  }
+  p.set("edge_spacing_m", 5e-9);
+  GridSpec spec = GridSpec::from(p);
+  spec.edge_x_m = {1.2e-3};
+  try {
+    build_grid(Lines({}, {}), spec);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "[grid] edge_x_m entry 1 is 0.0012 m; expected a line on the slider, in [0, 0.001] m");
+  }
+}
+
 TEST(GridBuilder, SpacingCapLimitsCoarseningFarFromFewFeatures) {
   GridSpec spec;
   spec.align_features = false;  // the stretching alone (alignment: FeatureLinesLieMidwayBetweenNodes)

@@ -39,6 +39,13 @@ const ParamTable<GridSpec>& GridSpec::table() {
               "Move the nodes near each feature line (rail edges, steps) so that the line lies midway between "
               "two nodes: no control volume then straddles a step, and the contact, adhesion and shear that "
               "act per node see one depth in each (docs/geometry.md).");
+    t.reals("edge_x_m", &GridSpec::edge_x_m, "m",
+            "Lines x = const (slider frame, from the leading edge) where the spacing is edge_spacing_m, growing by "
+            "growth_ratio away from them: a pad's trailing edge in contact, where the steady pressure falls to "
+            "ambient over about 100 nm (docs/physics/modes.md, \"Where the second pitch's grid error sits\").");
+    t.real("edge_spacing_m", &GridSpec::edge_spacing_m, "m",
+           "The spacing at each edge_x_m line (needed when edge_x_m is given).")
+        .non_negative();
     t.real("squeeze_frequency_Hz", &GridSpec::squeeze_frequency_Hz, "Hz",
            "run and modes: nodes are clustered at the slider's outer edges so that the squeeze film's edge "
            "layer at this frequency, h sqrt(p_a / (12 mu 2 pi f)) with h the edge's spacing at [attitude], gets "
@@ -79,6 +86,17 @@ std::optional<GridSpec::Problem> band_problem(const std::vector<double>& bands, 
 
 std::optional<GridSpec::Problem> GridSpec::problem(double length_m, double width_m) const {
   if (auto p = band_problem(refine_x_m, refine_x_factor, "x", 0.0, length_m)) return p;
+  if (!edge_x_m.empty() && !(edge_spacing_m > 0))
+    return Problem{"edge_x_m", "edge_x_m names " + std::to_string(edge_x_m.size()) +
+                                         " line(s) but edge_spacing_m is 0; give the spacing there in m (5e-9 "
+                                         "resolves a pad's trailing edge at 0.5 nm)"};
+  for (std::size_t k = 0; k < edge_x_m.size() && length_m > 0; ++k)
+    if (!(edge_x_m[k] >= 0 && edge_x_m[k] <= length_m)) {
+      std::ostringstream os;
+      os << "edge_x_m entry " << k + 1 << " is " << edge_x_m[k] << " m; expected a line on the slider, in [0, "
+         << length_m << "] m";
+      return Problem{"edge_x_m", os.str()};
+    }
   return band_problem(refine_y_m, refine_y_factor, "y", -0.5 * width_m, 0.5 * width_m);
 }
 
@@ -327,8 +345,15 @@ Grid build_grid(const RecessMap& geometry, const GridSpec& spec, const EdgeLayer
     // The pressure falls to ambient in a thin layer at the trailing edge.
     fx.push_back(L);
   }
+  // An edge line is a band of zero width whose factor gives it edge_spacing_m.
+  std::vector<double> bx = spec.refine_x_m, fxk = spec.refine_x_factor;
+  const double hu_x = L / double(spec.nx - 1);
+  for (double e : spec.edge_x_m) {
+    bx.insert(bx.end(), {e, e});
+    fxk.push_back(std::max(1.0, hu_x / spec.edge_spacing_m));
+  }
   Grid g;
-  g.x_m = stretched(0.0, L, spec.nx, fx, spec.feature_ratio, spec.refine_x_m, spec.refine_x_factor,
+  g.x_m = stretched(0.0, L, spec.nx, fx, spec.feature_ratio, bx, fxk,
                     spec.growth_ratio, spec.max_spacing_ratio, edges.leading_m, edges.trailing_m);
   g.y_m = stretched(-0.5 * B, 0.5 * B, spec.ny, fy, spec.feature_ratio, spec.refine_y_m, spec.refine_y_factor,
                     spec.growth_ratio, spec.max_spacing_ratio, edges.inner_m, edges.outer_m);

@@ -5,7 +5,8 @@
 // feature line (and the trailing edge) the spacing is uniform/feature_ratio, in each
 // user band uniform/factor, and away from them it grows by at most growth_ratio per
 // cell; far from everything it is capped at the spacing that makes exactly nx (ny)
-// nodes, and at most max_spacing_ratio x uniform. When the features ask for more
+// nodes, and at most max_spacing_ratio x uniform. At each edge_x_m line the spacing is
+// edge_spacing_m (absolute, not relative to uniform). When the features ask for more
 // nodes than that allows, all their spacings are scaled up together.
 // docs/geometry.md has the details.
 #pragma once
@@ -35,6 +36,11 @@ struct GridSpec {
   std::vector<double> refine_y_m;
   std::vector<double> refine_y_factor;
   bool align_features = true;      // feature lines midway between nodes (no control volume straddles a step)
+  // Lines x = const (slider frame) where the spacing is at most edge_spacing_m, growing
+  // away by growth_ratio: a pad's trailing edge in contact, whose steady pressure falls
+  // to ambient in a layer far thinner than any uniform cell (docs/geometry.md).
+  std::vector<double> edge_x_m;
+  double edge_spacing_m = 0.0;
   // Dynamic commands (run, modes): cluster nodes at the outer edges to resolve the
   // squeeze film's edge layer at this frequency (0: none). See squeeze_edge_layers.
   double squeeze_frequency_Hz = 1e6;
