@@ -289,8 +289,9 @@ def nonzero_window(x, y, z, margin=0.25, min_cells=3):
     return span(x, ii.min(), ii.max()) + span(y, jj.min(), jj.max())
 
 
-def field(args):
-    cols = read_csv(args.csv)
+def field(args, cols=None):
+    if cols is None:
+        cols = read_csv(args.csv)
     need(cols, ["x_m", "y_m", args.column], args.csv)
     x = np.unique(cols["x_m"])
     y = np.unique(cols["y_m"])
@@ -353,6 +354,18 @@ def field(args):
         fig.colorbar(mesh, ax=ax, label=args.label or args.column, shrink=0.85)
         fig.tight_layout()
     return fig
+
+
+def fields(args):
+    """Several maps of one field CSV (read once), one PNG per --map COLUMN OUT TITLE."""
+    cols = read_csv(args.csv)
+    for column, out, title in args.maps:
+        one = argparse.Namespace(**vars(args))
+        one.column, one.out, one.title = column, out, title
+        fig = field(one, cols)
+        fig.savefig(out)
+        plt.close(fig)
+    return None
 
 
 def lines(args):
@@ -453,6 +466,16 @@ def parser():
     f.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true",
                    help="add a panel zoomed on where the field is non-zero (a contact patch)")
     f.set_defaults(run=field)
+    fs = sub.add_parser("fields", help="several maps of one field CSV")
+    fs.add_argument("csv")
+    fs.add_argument("--map", dest="maps", nargs=3, action="append", required=True, metavar=("COLUMN", "OUT", "TITLE"))
+    fs.add_argument("--label", default="")
+    fs.add_argument("--cmap", default="viridis")
+    fs.add_argument("--diverging", action="store_true")
+    fs.add_argument("--scale", type=float, default=1.0)
+    fs.add_argument("--log", action="store_true")
+    fs.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true")
+    fs.set_defaults(run=fields)
     ln = sub.add_parser("lines")
     ln.add_argument("csv")
     ln.add_argument("--x", required=True)
@@ -497,7 +520,9 @@ def parser():
 
 def main():
     args = parser().parse_args()
-    args.run(args).savefig(args.out)
+    fig = args.run(args)
+    if fig is not None:  # "fields" saves its own
+        fig.savefig(args.out)
 
 
 if __name__ == "__main__":

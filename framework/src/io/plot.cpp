@@ -58,6 +58,17 @@ bool plot_field(const std::filesystem::path& csv, const std::string& column, con
   return run_plot(args);
 }
 
+bool plot_fields(const std::filesystem::path& csv, const std::vector<FieldMap>& maps, const std::string& label,
+                 double scale, bool log_colour, bool zoom_nonzero, bool diverging) {
+  if (maps.empty()) return true;
+  std::vector<std::string> args{"fields", csv.string(), "--label", label, "--scale", number(scale)};
+  for (const auto& m : maps) args.insert(args.end(), {"--map", m.column, m.png.string(), m.title});
+  if (log_colour) args.push_back("--log");
+  if (zoom_nonzero) args.push_back("--zoom-nonzero");
+  if (diverging) args.push_back("--diverging");
+  return run_plot(args);
+}
+
 bool plot_lines(const std::filesystem::path& csv, const std::string& x, const std::vector<std::string>& ys,
                 const std::filesystem::path& png, const std::string& title, bool logx) {
   std::vector<std::string> args{"lines", csv.string(), "--x", x, "--out", png.string(), "--title", title};

@@ -22,6 +22,16 @@ bool plot_field(const std::filesystem::path& csv, const std::string& column,
                 const std::filesystem::path& png, const std::string& title, const std::string& label,
                 double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false, bool diverging = false);
 
+// Several maps of one field CSV in one plotting process (the CSV read once), with the
+// options of plot_field common to all.
+struct FieldMap {
+  std::string column;
+  std::filesystem::path png;
+  std::string title;
+};
+bool plot_fields(const std::filesystem::path& csv, const std::vector<FieldMap>& maps, const std::string& label,
+                 double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false, bool diverging = false);
+
 // Time histories or any y-versus-x table: columns `ys` of a table CSV against `x`, in
 // display units by their SI suffix (nm, urad, mN, ms), scaled errors (`*_error_1`) as
 // magnitudes on a log axis.
