@@ -4,6 +4,8 @@
 // same result.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -102,6 +104,27 @@ TEST(DesignRun, AFailedEvaluationIsRecordedAsInfeasible) {
   EXPECT_NE(csv.find(",0,"), std::string::npos);  // feasible_1 = 0
   EXPECT_NE(csv.find(",failed,"), std::string::npos) << csv;
   EXPECT_NE(progress.str().find("cause: steady: "), std::string::npos) << progress.str();
+}
+
+// The system shall finish a design whose every evaluation fails with its summary
+// written (the outputs null), and say that none is feasible.
+TEST(DesignRun, EveryEvaluationFailingStillWritesTheSummary) {
+  const fs::path dir = fresh_dir("all_failed");
+  auto reg = registry();
+  std::string text = kPreloadDesign;
+  text.replace(text.find("lower = 0.010"), 13, "lower = 0.250");
+  text.replace(text.find("upper = 0.020"), 13, "upper = 0.300");
+  const auto d = hdisim::design::load_design(write_design(dir, "algorithm = \"cobyla\"\nmax_evaluations = 3", text), reg);
+  std::ostringstream progress;
+  const auto r = run_without_plots(d, reg, progress);
+  ASSERT_FALSE(r.evaluations.empty());
+  for (const auto& ev : r.evaluations) EXPECT_FALSE(ev.ok) << progress.str();
+  const auto j = nlohmann::json::parse(hdisim::read_text_file(dir / "out" / "summary.json").text);
+  EXPECT_EQ(j["feasible"], 0);
+  EXPECT_EQ(j["failed"], int(r.evaluations.size()));
+  EXPECT_TRUE(j["best"]["outputs"]["steady.fh_min_m"].is_null()) << j.dump();
+  EXPECT_FALSE(j["best"]["feasible"].get<bool>());
+  EXPECT_THROW(hdisim::design::require_feasible(r), std::runtime_error);
 }
 
 TEST(DesignRun, AFailedFirstPointDoesNotHoldDirectBack) {

@@ -447,18 +447,21 @@ Outcome run_design(const Design& d, PluginRegistry& registry, const RunOptions& 
       std::snprintf(line, sizeof line, "  %s = %.6g\n", d.variables[i].name.c_str(), b.x[i]);
       out << line;
     }
+    // A failed best (every evaluation failed) has no outputs: null, not NaN.
+    auto value = [](double v) { return std::isfinite(v) ? io::Json(v) : io::Json(nullptr); };
     const auto names = d.outputs();
     for (std::size_t k = 0; k < names.size(); ++k) {
-      outs.set(names[k], b.outputs[k]);
+      outs.set(names[k], value(b.outputs[k]));
       std::snprintf(line, sizeof line, "  %s = %.6g\n", names[k].c_str(), b.outputs[k]);
       out << line;
     }
-    for (std::size_t j = 0; j < d.constraints.size(); ++j) viol.set(d.constraints[j].output.path, b.violations[j]);
+    for (std::size_t j = 0; j < d.constraints.size(); ++j)
+      viol.set(d.constraints[j].output.path, j < b.violations.size() ? value(b.violations[j]) : io::Json(nullptr));
     summary.set("best", io::Json()
                             .set("evaluation", o.best + 1)
-                            .set("merit", b.merit)
-                            .set("objective", b.objective)
-                            .set("violation", b.violation)
+                            .set("merit", value(b.merit))
+                            .set("objective", value(b.objective))
+                            .set("violation", value(b.violation))
                             .set("feasible", b.feasible())
                             .set("variables", vars)
                             .set("outputs", outs)
