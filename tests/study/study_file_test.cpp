@@ -213,9 +213,9 @@ TEST(StudyFile, CaseConfigErrorsAreTheCheckersMessagesAtTheStudyLine) {
   // An axis key that is not a config key, a value out of range: the message `hdisim
   // check` gives for the same --set, placed at the value in the study file.
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nxx\"\nvalues = [65, 97]\n", true),
-            "s.toml:5:11: error: [grid] unknown key 'nxx'; did you mean 'nx'? valid keys: align_features, feature_ratio, "
-            "growth_ratio, max_spacing_ratio, nx, ny, refine_features, refine_x_factor, refine_x_m, refine_y_factor, "
-            "refine_y_m, squeeze_frequency_Hz");
+            "s.toml:5:11: error: [grid] unknown key 'nxx'; did you mean 'nx'? valid keys: align_features, edge_spacing_m, "
+            "edge_x_m, feature_ratio, growth_ratio, max_spacing_ratio, nx, ny, refine_features, refine_x_factor, "
+            "refine_x_m, refine_y_factor, refine_y_m, squeeze_frequency_Hz");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nx\"\nvalues = [65,\n  2]\n", true),
             "s.toml:6:3: error: [grid] nx: expected a value >= 5, got 2");
   EXPECT_EQ(failure(header() + "[[axis]]\nkey = \"grid.nx\"\nvalues = [65]\n"
