@@ -327,5 +327,44 @@ TEST(Modes, TheFilmsRelaxationRootsAreNotNamedAsModes) {
   EXPECT_LT(std::abs(second->damping_ratio), 0.02);  // nearly neutral; the relaxation root had 0.27
 }
 
+// The system shall find every mode of configs/abs/centre_cut_32um.toml damped in contact
+// (docs/design.md, "What sets the second pitch's damping"): its 32 um pad ends on a
+// half-wave of the film's work that takes energy out, where the 30 um pad of
+// centre_cut_100um.toml ends on one that pumps it in. At 257^2: 0.556 nm; first pitch
+// 133.9 kHz and roll 152.0 (within 15 % of the seed's 126 and 133); the heave-pitch
+// pair at 480 and 512 kHz damped at zeta 0.21 and 0.062, the trailing pad's film taking
+// energy out of both.
+TEST(Modes, TheCentreCut32umPadDampsEveryModeInContact) {
+  HDISIM_RELEASE_ONLY();
+  PluginRegistry registry = builtin_registry();
+  const std::string src = HDISIM_SOURCE_DIR;
+  const RunConfig config =
+      load_config(run_schema(), src + "/configs/femto_mtp.toml",
+                  {"slider.abs=\"abs/centre_cut_32um.toml\"", "suspension.preload_N=3.0e-3",
+                   "suspension.load_x_offset_m=-170e-6", "output.plots=false"},
+                  registry);
+  SliderCase c = make_case(config, registry, CaseUse::dynamic);
+  const ModesRun r = run_modes(c, config);
+  EXPECT_GT(r.analysis.fh_min_m, 0.4e-9);
+  EXPECT_LT(r.analysis.fh_min_m, 0.6e-9);
+  EXPECT_TRUE(r.analysis.stable) << r.analysis.verdict;
+  int fast = 0;
+  for (const Mode& m : r.analysis.modes) {
+    std::printf("%-14s %9.4g kHz zeta %8.4f residue %.3f\n", m.name.c_str(), m.frequency_Hz * 1e-3, m.damping_ratio,
+                m.residue);
+    EXPECT_GT(m.damping_ratio, 0.0) << m.name;
+    if (m.name == "first pitch") EXPECT_NEAR(m.frequency_Hz / 126e3, 1.0, 0.15);
+    if (m.name == "roll") EXPECT_NEAR(m.frequency_Hz / 133e3, 1.0, 0.15);
+    if (m.participation[1] > 0.8 && m.frequency_Hz > 400e3) {
+      ++fast;
+      double pad = 0;
+      for (const auto& s : film_work_by_region(m, c))
+        if (s.physics == "trailing pad") pad = s.growth_rate_1_s;
+      EXPECT_LT(pad, -1e4) << m.name;
+    }
+  }
+  EXPECT_GE(fast, 1);
+}
+
 }  // namespace
 }  // namespace hdisim
