@@ -2,6 +2,8 @@
 """PNG plots of hdisim's CSV outputs (matplotlib, headless).
 
   plot.py field FILE.csv --column p_Pa --out map.png [--title T] [--label L] [--scale S] [--log] [--zoom-nonzero]
+                 [--diverging]
+  plot.py fields FILE.csv --map COLUMN OUT TITLE [--map ...] [the options of field]
   plot.py lines FILE.csv --x t_s --y fh_min_m [--y ...] --out hist.png [--logx]
   plot.py dynamics history.csv spectra.csv --out dynamics.png [--title T] [--fmax-kHz F]
   plot.py inplane history.csv spectra.csv --out inplane.png [--title T] [--fmax-kHz F]
@@ -453,28 +455,25 @@ def modes(args):
 def parser():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="cmd", required=True)
+    def map_options(q):
+        q.add_argument("csv")
+        q.add_argument("--label", default="")
+        q.add_argument("--cmap", default="viridis")
+        q.add_argument("--diverging", action="store_true", help="signed field: colours symmetric about zero")
+        q.add_argument("--scale", type=float, default=1.0, help="multiply values (1e9: m -> nm)")
+        q.add_argument("--log", action="store_true", help="logarithmic colour scale (symmetric-log with values <= 0)")
+        q.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true",
+                       help="add a panel zoomed on where the field is non-zero (a contact patch)")
+
     f = sub.add_parser("field")
-    f.add_argument("csv")
+    map_options(f)
     f.add_argument("--column", required=True)
     f.add_argument("--out", required=True)
     f.add_argument("--title", default="")
-    f.add_argument("--label", default="")
-    f.add_argument("--cmap", default="viridis")
-    f.add_argument("--diverging", action="store_true", help="signed field: colours symmetric about zero")
-    f.add_argument("--scale", type=float, default=1.0, help="multiply values (1e9: m -> nm)")
-    f.add_argument("--log", action="store_true", help="logarithmic colour scale (symmetric-log with values <= 0)")
-    f.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true",
-                   help="add a panel zoomed on where the field is non-zero (a contact patch)")
     f.set_defaults(run=field)
-    fs = sub.add_parser("fields", help="several maps of one field CSV")
-    fs.add_argument("csv")
+    fs = sub.add_parser("fields", help="several maps of one field CSV, read once")
+    map_options(fs)
     fs.add_argument("--map", dest="maps", nargs=3, action="append", required=True, metavar=("COLUMN", "OUT", "TITLE"))
-    fs.add_argument("--label", default="")
-    fs.add_argument("--cmap", default="viridis")
-    fs.add_argument("--diverging", action="store_true")
-    fs.add_argument("--scale", type=float, default=1.0)
-    fs.add_argument("--log", action="store_true")
-    fs.add_argument("--zoom-nonzero", dest="zoom_nonzero", action="store_true")
     fs.set_defaults(run=fields)
     ln = sub.add_parser("lines")
     ln.add_argument("csv")

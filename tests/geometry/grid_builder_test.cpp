@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "hdisim/geometry/abs_geometry.hpp"
 #include "hdisim/geometry/cml_rail.hpp"
@@ -24,6 +26,17 @@ class Lines final : public RecessMap {
  private:
   std::vector<double> fx_, fy_;
 };
+
+// The std::invalid_argument a call throws (its message), or "no error".
+template <class F>
+std::string invalid_argument_of(const F& call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 using test::expect_valid;
 using test::max_neighbour_ratio;
@@ -117,22 +130,14 @@ TEST(GridBuilder, EdgeLinesGetTheirAbsoluteSpacing) {
 TEST(GridSpec, EdgeLinesNeedASpacingAndTheSlider) {
   Params p = Params::defaults(GridSpec::params());
   p.set("edge_x_m", std::vector<double>{0.83e-3});
-  try {
-    GridSpec::from(p);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "[grid] edge_x_m names 1 line(s) but edge_spacing_m is 0; give the spacing there in m "
-                           "(5e-9 resolves a pad's trailing edge at 0.5 nm)");
-  }
+  EXPECT_EQ(invalid_argument_of([&] { GridSpec::from(p); }),
+            "[grid] edge_x_m names 1 line(s) but edge_spacing_m is 0; give the spacing there in m "
+            "(5e-9 resolves a pad's trailing edge at 0.5 nm)");
   p.set("edge_spacing_m", 5e-9);
   GridSpec spec = GridSpec::from(p);
   spec.edge_x_m = {1.2e-3};
-  try {
-    build_grid(Lines({}, {}), spec);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "[grid] edge_x_m entry 1 is 0.0012 m; expected a line on the slider, in [0, 0.001] m");
-  }
+  EXPECT_EQ(invalid_argument_of([&] { build_grid(Lines({}, {}), spec); }),
+            "[grid] edge_x_m entry 1 is 0.0012 m; expected a line on the slider, in [0, 0.001] m");
 }
 
 TEST(GridBuilder, SpacingCapLimitsCoarseningFarFromFewFeatures) {
@@ -202,20 +207,11 @@ TEST(GridSpec, ParamsAndFromCheckBandLengths) {
   EXPECT_EQ(list.find("feature_ratio")->check(ParamValue(0.5)), "a value >= 1, got 0.5");
   p.set("refine_x_m", std::vector<double>{1e-4, 2e-4, 3e-4});
   p.set("refine_x_factor", std::vector<double>{2.0});
-  try {
-    GridSpec::from(p);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "[grid] refine_x_m has 3 entries but refine_x_factor has 1; give two entries (lo, hi) per "
-                           "band and one factor per band");
-  }
+  EXPECT_EQ(invalid_argument_of([&] { GridSpec::from(p); }),
+            "[grid] refine_x_m has 3 entries but refine_x_factor has 1; give two entries (lo, hi) per "
+            "band and one factor per band");
   p.set("refine_x_m", std::vector<double>{2e-4, 1e-4});
-  try {
-    GridSpec::from(p);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "[grid] refine_x_m band 1 is [0.0002, 0.0001]; expected lo < hi");
-  }
+  EXPECT_EQ(invalid_argument_of([&] { GridSpec::from(p); }), "[grid] refine_x_m band 1 is [0.0002, 0.0001]; expected lo < hi");
 }
 
 }  // namespace

@@ -349,16 +349,22 @@ TEST(Modes, TheCentreCut32umPadDampsEveryModeInContact) {
   EXPECT_LT(r.analysis.fh_min_m, 0.6e-9);
   EXPECT_TRUE(r.analysis.stable) << r.analysis.verdict;
   int fast = 0;
-  for (const Mode& m : r.analysis.modes) {
+  ASSERT_EQ(r.film_by_region.size(), r.analysis.modes.size());
+  for (std::size_t k = 0; k < r.analysis.modes.size(); ++k) {
+    const Mode& m = r.analysis.modes[k];
     std::printf("%-14s %9.4g kHz zeta %8.4f residue %.3f\n", m.name.c_str(), m.frequency_Hz * 1e-3, m.damping_ratio,
                 m.residue);
     EXPECT_GT(m.damping_ratio, 0.0) << m.name;
-    if (m.name == "first pitch") EXPECT_NEAR(m.frequency_Hz / 126e3, 1.0, 0.15);
-    if (m.name == "roll") EXPECT_NEAR(m.frequency_Hz / 133e3, 1.0, 0.15);
+    if (m.name == "first pitch") {
+      EXPECT_NEAR(m.frequency_Hz / 126e3, 1.0, 0.15);
+    }
+    if (m.name == "roll") {
+      EXPECT_NEAR(m.frequency_Hz / 133e3, 1.0, 0.15);
+    }
     if (m.participation[1] > 0.8 && m.frequency_Hz > 400e3) {
       ++fast;
       double pad = 0;
-      for (const auto& s : film_work_by_region(m, c))
+      for (const auto& s : r.film_by_region[k])
         if (s.physics == "trailing pad") pad = s.growth_rate_1_s;
       EXPECT_LT(pad, -1e4) << m.name;
     }

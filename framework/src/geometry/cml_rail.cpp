@@ -257,6 +257,14 @@ struct CmlRailGeometry::Impl {
   std::vector<WallEdge> wall_edges;
   CandidateBins bins;
   double tol = 0;
+
+  // The rail on top at (x, y) (CML frame) among those of bin `cell`, or -1.
+  long top_rail(long cell, double x, double y) const {
+    if (cell < 0) return -1;
+    for (std::uint32_t q = bins.poly_start[cell]; q < bins.poly_start[cell + 1]; ++q)
+      if (polys[bins.polys[q]].contains(x, y)) return long(bins.polys[q]);
+    return -1;
+  }
 };
 
 CmlRailGeometry::CmlRailGeometry(CmlRailFile file) : f_(std::move(file)), impl_(new Impl) {
@@ -368,29 +376,16 @@ CmlRailGeometry::~CmlRailGeometry() = default;
 CmlRailGeometry::CmlRailGeometry(CmlRailGeometry&&) noexcept = default;
 
 std::string CmlRailGeometry::region_at(double x, double y_slider) const {
-  const Impl& m = *impl_;
   const double y = y_slider + 0.5 * f_.width_m;
-  const long cell = m.bins.cell(x, y);
-  const std::uint32_t p0 = cell < 0 ? 0 : m.bins.poly_start[cell], p1 = cell < 0 ? 0 : m.bins.poly_start[cell + 1];
-  for (std::uint32_t q = p0; q < p1; ++q) {
-    const std::size_t k = m.bins.polys[q];
-    if (m.polys[k].contains(x, y)) return "rail " + std::to_string(k + 1);
-  }
-  return "base recess";
+  const long k = impl_->top_rail(impl_->bins.cell(x, y), x, y);
+  return k < 0 ? "base recess" : "rail " + std::to_string(k + 1);
 }
 
 double CmlRailGeometry::depth_cml_m(double x, double y) const {
   const Impl& m = *impl_;
-  double d = f_.base_depth_m;
   const long cell = m.bins.cell(x, y);
-  const std::uint32_t p0 = cell < 0 ? 0 : m.bins.poly_start[cell], p1 = cell < 0 ? 0 : m.bins.poly_start[cell + 1];
-  for (std::uint32_t q = p0; q < p1; ++q) {
-    const std::size_t k = m.bins.polys[q];
-    if (m.polys[k].contains(x, y)) {
-      d = m.tops[k](x, y);
-      break;
-    }
-  }
+  const long top = m.top_rail(cell, x, y);
+  double d = top < 0 ? f_.base_depth_m : m.tops[std::size_t(top)](x, y);
   const std::uint32_t w0 = cell < 0 ? 0 : m.bins.wall_start[cell], w1 = cell < 0 ? 0 : m.bins.wall_start[cell + 1];
   for (std::uint32_t q = w0; q < w1; ++q) {
     const WallEdge& e = m.wall_edges[m.bins.walls[q]];

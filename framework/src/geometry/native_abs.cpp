@@ -300,6 +300,13 @@ AbsShape read_abs_toml(const std::filesystem::path& file, double slider_length_m
 struct AbsGeometry::Impl {
   std::vector<Polygon> polys;
   std::vector<Plane> tops;  // planar tops; flat ones have zero slopes
+
+  // The last painted region containing (x, y), or -1.
+  long top_region(double x, double y) const {
+    for (std::size_t k = polys.size(); k-- > 0;)
+      if (polys[k].contains(x, y)) return long(k);
+    return -1;
+  }
 };
 
 AbsGeometry::AbsGeometry(AbsShape shape, std::string source) : shape_(std::move(shape)), impl_(new Impl) {
@@ -333,12 +340,8 @@ AbsGeometry::~AbsGeometry() = default;
 AbsGeometry::AbsGeometry(AbsGeometry&&) noexcept = default;
 
 double AbsGeometry::depth_m(double x, double y) const {
-  double d = shape_.base_depth_m;
-  for (std::size_t k = impl_->polys.size(); k-- > 0;)
-    if (impl_->polys[k].contains(x, y)) {
-      d = impl_->tops[k](x, y);
-      break;
-    }
+  const long top = impl_->top_region(x, y);
+  double d = top < 0 ? shape_.base_depth_m : impl_->tops[std::size_t(top)](x, y);
   const double L = shape_.length_m, B = shape_.width_m;
   if (shape_.taper_length_m > 0 && x < shape_.taper_length_m)
     d = std::max(d, shape_.taper_length_m * shape_.taper_angle_rad * (1.0 - x / shape_.taper_length_m));
@@ -350,10 +353,10 @@ double AbsGeometry::depth_m(double x, double y) const {
 }
 
 std::string AbsGeometry::region_at(double x, double y) const {
-  for (std::size_t k = impl_->polys.size(); k-- > 0;)
-    if (impl_->polys[k].contains(x, y))
-      return shape_.regions[k].name.empty() ? "region " + std::to_string(k + 1) : shape_.regions[k].name;
-  return "base recess";
+  const long k = impl_->top_region(x, y);
+  if (k < 0) return "base recess";
+  const std::string& name = shape_.regions[std::size_t(k)].name;
+  return name.empty() ? "region " + std::to_string(k + 1) : name;
 }
 
 std::vector<double> AbsGeometry::feature_x_m() const {

@@ -49,13 +49,8 @@ std::filesystem::path tools_dir() {
 
 bool plot_field(const std::filesystem::path& csv, const std::string& column, const std::filesystem::path& png,
                 const std::string& title, const std::string& label, double scale, bool log_colour,
-                bool zoom_nonzero, bool diverging) {
-  std::vector<std::string> args{"field", csv.string(), "--column", column, "--out", png.string(),
-                                "--title", title, "--label", label, "--scale", number(scale)};
-  if (log_colour) args.push_back("--log");
-  if (zoom_nonzero) args.push_back("--zoom-nonzero");
-  if (diverging) args.push_back("--diverging");
-  return run_plot(args);
+                bool zoom_nonzero) {
+  return plot_fields(csv, {{column, png, title}}, label, scale, log_colour, zoom_nonzero);
 }
 
 bool plot_fields(const std::filesystem::path& csv, const std::vector<FieldMap>& maps, const std::string& label,

@@ -272,8 +272,7 @@ ModalAnalysis analyse_modes(LinearSliderModel& m, const ModesOptions& o, const S
       share("air shear", m.film_shear(r.s));
       // The same share node by node: q^H Z q = -sum_r conj(w_r) (L a)_r with
       // w = film_out^T q over the pressure rows and a = film_in q.
-      Eigen::Matrix<cd, 6, 1> q6 = Eigen::Matrix<cd, 6, 1>::Zero();
-      for (int i = 0; i < d.n(); ++i) q6[d.idx[std::size_t(i)]] = qv[i];
+      const Eigen::Map<const Eigen::Matrix<cd, 6, 1>> q6(q.data());  // the shape on all six DOFs, above
       const Eigen::Vector3cd wr = m.film_out.leftCols(3).transpose().cast<cd>() * q6;
       const Eigen::Vector3cd att = m.film_in.cast<cd>() * q6;
       const std::vector<cd> by_node = m.film.pressure_load_by_node(r.s, att, wr.conjugate());

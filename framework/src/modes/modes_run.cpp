@@ -38,43 +38,54 @@ std::string slug(const std::string& name) {
 
 }  // namespace
 
-std::vector<ModeShare> film_work_by_region(const Mode& m, const SliderCase& c) {
+std::vector<std::vector<ModeShare>> film_work_by_region(const ModalAnalysis& a, const SliderCase& c) {
   const Grid& g = c.grid();
-  if (!c.geometry || m.film_pressure_work_1_s.size() != g.nx() * g.ny()) return {};
-  std::vector<ModeShare> out;
+  const std::size_t nodes = g.nx() * g.ny();
+  std::vector<std::vector<ModeShare>> out(a.modes.size());
+  if (!c.geometry) return out;
+  // Each node's region, looked up once for all modes (index into `names`).
+  std::vector<std::string> names;
+  std::vector<std::size_t> region(nodes);
   for (std::size_t j = 0; j < g.ny(); ++j)
     for (std::size_t i = 0; i < g.nx(); ++i) {
-      const double v = m.film_pressure_work_1_s[j * g.nx() + i];
-      if (v == 0) continue;
       const std::string name = c.geometry->region_at(g.x_m[i], g.y_m[j]);
-      if (name.empty()) return {};
-      auto it = std::find_if(out.begin(), out.end(), [&](const ModeShare& s) { return s.physics == name; });
-      if (it == out.end()) out.push_back({name, v});
-      else it->growth_rate_1_s += v;
+      if (name.empty()) return out;
+      const auto it = std::find(names.begin(), names.end(), name);
+      region[j * g.nx() + i] = std::size_t(it - names.begin());
+      if (it == names.end()) names.push_back(name);
     }
-  std::stable_sort(out.begin(), out.end(), [](const ModeShare& a, const ModeShare& b) {
-    return std::abs(a.growth_rate_1_s) > std::abs(b.growth_rate_1_s);
-  });
+  for (std::size_t k = 0; k < a.modes.size(); ++k) {
+    const std::vector<double>& work = a.modes[k].film_pressure_work_1_s;
+    if (work.size() != nodes) continue;
+    std::vector<double> sum(names.size(), 0.0);
+    std::vector<bool> seen(names.size(), false);
+    for (std::size_t n = 0; n < nodes; ++n)
+      if (work[n] != 0) {
+        sum[region[n]] += work[n];
+        seen[region[n]] = true;
+      }
+    for (std::size_t q = 0; q < names.size(); ++q)
+      if (seen[q]) out[k].push_back({names[q], sum[q]});
+    std::stable_sort(out[k].begin(), out[k].end(), [](const ModeShare& x, const ModeShare& y) {
+      return std::abs(x.growth_rate_1_s) > std::abs(y.growth_rate_1_s);
+    });
+  }
   return out;
 }
 
 std::vector<std::string> write_mode_work(const std::filesystem::path& file, const ModalAnalysis& a, const SliderCase& c) {
   const Grid& g = c.grid();
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> values;
-  for (const Mode& m : a.modes) {
-    if (m.film_pressure_work_1_s.size() != g.nx() * g.ny()) {
-      names.emplace_back();
-      continue;
-    }
-    std::vector<double> v(m.film_pressure_work_1_s.size());
-    for (std::size_t k = 0; k < v.size(); ++k) v[k] = m.film_pressure_work_1_s[k] / g.area_m2[k];
-    names.push_back(slug(m.name) + "_growth_1_s_m2");
-    values.push_back(std::move(v));
-  }
+  std::vector<std::string> names(a.modes.size());
+  std::vector<std::vector<double>> values(a.modes.size());
   std::vector<io::Column> cols;
-  for (std::size_t k = 0, q = 0; k < names.size(); ++k)
-    if (!names[k].empty()) cols.push_back({names[k], values[q++]});
+  for (std::size_t k = 0; k < a.modes.size(); ++k) {
+    const Mode& m = a.modes[k];
+    if (m.film_pressure_work_1_s.size() != g.nx() * g.ny()) continue;
+    values[k].resize(m.film_pressure_work_1_s.size());
+    for (std::size_t n = 0; n < values[k].size(); ++n) values[k][n] = m.film_pressure_work_1_s[n] / g.area_m2[n];
+    names[k] = slug(m.name) + "_growth_1_s_m2";
+    cols.push_back({names[k], values[k]});
+  }
   if (!cols.empty()) io::write_field_csv(file, g, cols);
   return names;
 }
@@ -106,6 +117,7 @@ ModesRun run_modes(SliderCase& c, const RunConfig& config) {
   r.linearise_s = seconds_since(t0);
   r.analysis = analyse_modes(m, r.options, c.slider);
   r.terms = m.terms;
+  r.film_by_region = film_work_by_region(r.analysis, c);
   return r;
 }
 
@@ -121,7 +133,8 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
       .set("verdict", a.verdict)
       .set("band_Hz", std::vector<double>{r.options.f_min_Hz, r.options.f_max_Hz});
   std::vector<io::Json> modes;
-  for (const Mode& m : a.modes) {
+  for (std::size_t k = 0; k < a.modes.size(); ++k) {
+    const Mode& m = a.modes[k];
     io::Json mj;
     mj.set("name", m.name)
         .set("frequency_Hz", m.frequency_Hz)
@@ -141,10 +154,9 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
     io::Json shares;
     for (const auto& s : m.shares) shares.set(s.physics, s.growth_rate_1_s);
     mj.set("growth_rate_shares_1_s", shares);
-    const auto regions = film_work_by_region(m, c);
-    if (!regions.empty()) {
+    if (k < r.film_by_region.size() && !r.film_by_region[k].empty()) {
       io::Json by;
-      for (const auto& s : regions) by.set(s.physics, s.growth_rate_1_s);
+      for (const auto& s : r.film_by_region[k]) by.set(s.physics, s.growth_rate_1_s);
       mj.set("film_pressure_by_region_1_s", by);
     }
     if (!m.without.empty()) {
@@ -227,15 +239,15 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
     s += line;
   }
   s += "  " + a.verdict + "\n";
-  // Where the film drives each growing mode (or damps the least damped one least).
-  for (const Mode& m : a.modes) {
-    if (!m.unstable()) continue;
-    const auto regions = film_work_by_region(m, c);
-    if (regions.empty()) continue;
+  // Where the film drives each growing mode: its five largest regions.
+  for (std::size_t k = 0; k < a.modes.size(); ++k) {
+    const Mode& m = a.modes[k];
+    if (!m.unstable() || k >= r.film_by_region.size() || r.film_by_region[k].empty()) continue;
+    const auto& regions = r.film_by_region[k];
     std::snprintf(line, sizeof line, "  %s: film pressure by ABS region (1/s):", m.name.c_str());
     s += line;
-    for (std::size_t k = 0; k < regions.size() && k < 5; ++k) {
-      std::snprintf(line, sizeof line, "%s %s %+.3g", k ? "," : "", regions[k].physics.c_str(), regions[k].growth_rate_1_s);
+    for (std::size_t q = 0; q < regions.size() && q < 5; ++q) {
+      std::snprintf(line, sizeof line, "%s %s %+.3g", q ? "," : "", regions[q].physics.c_str(), regions[q].growth_rate_1_s);
       s += line;
     }
     s += "\n";

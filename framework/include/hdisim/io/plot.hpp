@@ -16,14 +16,14 @@ namespace hdisim::io {
 // drawn as such. `zoom_nonzero` adds a panel zoomed on where the field is non-zero
 // (a contact patch a few um long would be a sliver on the whole slider). Returns false
 // (after a warning on stderr) when the plot could not be made.
-// `diverging`: a signed field (a mode's film work) on a blue-white-red scale symmetric
-// about zero, its zoom on where |value| exceeds 1 % of the largest.
 bool plot_field(const std::filesystem::path& csv, const std::string& column,
                 const std::filesystem::path& png, const std::string& title, const std::string& label,
-                double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false, bool diverging = false);
+                double scale = 1.0, bool log_colour = false, bool zoom_nonzero = false);
 
 // Several maps of one field CSV in one plotting process (the CSV read once), with the
-// options of plot_field common to all.
+// options of plot_field common to all. `diverging`: a signed field (a mode's film
+// work) on a blue-white-red scale symmetric about zero, its zoom on where |value|
+// exceeds 1 % of the largest.
 struct FieldMap {
   std::string column;
   std::filesystem::path png;

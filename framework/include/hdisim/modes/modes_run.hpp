@@ -22,6 +22,8 @@ struct ModesRun {
   double steady_s = 0;       // wall time of the steady solve
   double linearise_s = 0;    // of the surface differences and the film's reduced model
   std::vector<LinearTerm> terms;  // the frequency-independent terms, for the report
+  // Per mode (analysis.modes' order), film_work_by_region.
+  std::vector<std::vector<ModeShare>> film_by_region;
 };
 
 // Throws std::runtime_error when the steady state cannot be found (its failure).
@@ -33,10 +35,11 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c);
 // film_coefficients.csv: f_Hz and the 9 K and 9 C entries (rows F_z, M_pitch, M_roll
 // about the mass centre; columns z, pitch, roll), SI units in the column names.
 void write_film_coefficients(const std::filesystem::path& file, const ModalAnalysis& a);
-// The film pressure's share of a mode's growth rate summed over each named part of
-// the ABS (RecessMap::region_at), largest magnitude first; empty when the geometry
-// names no parts or the mode has no film work.
-std::vector<ModeShare> film_work_by_region(const Mode& m, const SliderCase& c);
+// For each mode, the film pressure's share of its growth rate summed over each named
+// part of the ABS (RecessMap::region_at), largest magnitude first; empty when the
+// geometry names no parts or the mode has no film work. run_modes fills
+// ModesRun::film_by_region with it.
+std::vector<std::vector<ModeShare>> film_work_by_region(const ModalAnalysis& a, const SliderCase& c);
 // mode_work.csv: per grid node, for each mode with film work, its film pressure share
 // per unit area (column "<mode>_growth_1_s_m2", the mode's name with spaces as "_").
 // Returns the column of each mode (empty for none), in the order of the modes.
