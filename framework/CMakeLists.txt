@@ -25,7 +25,7 @@ set(HDISIM_DEPS_results hdisim_sections hdisim_assembly hdisim_config hdisim_dyn
 set(HDISIM_DEPS_cml hdisim_sections hdisim_assembly hdisim_config hdisim_geometry hdisim_plugin hdisim_reynolds tomlplusplus::tomlplusplus)
 set(HDISIM_DEPS_inspect hdisim_sections hdisim_loads hdisim_config hdisim_io hdisim_signal)
 set(HDISIM_DEPS_study hdisim_sections hdisim_assembly hdisim_config hdisim_dynamics hdisim_io tomlplusplus::tomlplusplus)
-set(HDISIM_DEPS_design hdisim_sections hdisim_modes hdisim_study hdisim_assembly hdisim_config hdisim_io NLopt::nlopt tomlplusplus::tomlplusplus)
+set(HDISIM_DEPS_design hdisim_sections hdisim_results hdisim_dynamics hdisim_modes hdisim_study hdisim_assembly hdisim_config hdisim_io NLopt::nlopt tomlplusplus::tomlplusplus)
 set(HDISIM_DEPS_cli hdisim_sections hdisim_design hdisim_results hdisim_cml hdisim_inspect hdisim_study hdisim_modes hdisim_dynamics hdisim_assembly hdisim_config hdisim_io hdisim_signal hdisim_steady hdisim_plugin hdisim_geometry)
 
 add_library(hdisim_core INTERFACE)

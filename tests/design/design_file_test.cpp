@@ -71,6 +71,21 @@ TEST(DesignFile, UnknownOutputPathSuggestsTheNearOne) {
   EXPECT_EQ(line2, 15);
 }
 
+TEST(DesignFile, AnUnknownReleaseSignalOrStatisticSuggestsTheNearOne) {
+  const auto [m, line] = error_of("algorithm = \"cobyla\"",
+                                  std::string(kPreloadDesign) + "[[constraint]]\noutput = \"release.fh_min.min\"\nupper = 1\n");
+  EXPECT_EQ(line, 15);
+  EXPECT_NE(m.find("release (its signals: history.csv's columns) has no output 'fh_min'; did you mean 'fh_min_m'?"),
+            std::string::npos) << m;
+  const auto [m2, line2] = error_of("algorithm = \"cobyla\"",
+                                    std::string(kPreloadDesign) + "[[constraint]]\noutput = \"release.contact_N.maximum\"\nupper = 1\n");
+  EXPECT_NE(m2.find("has no output 'maximum'"), std::string::npos) << m2;
+  EXPECT_NE(m2.find("last_tenth_peak_to_peak"), std::string::npos) << m2;  // the valid statistics
+  const auto [m3, line3] = error_of("algorithm = \"cobyla\"",
+                                    std::string(kPreloadDesign) + "[[constraint]]\noutput = \"release\"\nupper = 1\n");
+  EXPECT_NE(m3.find("release.SIGNAL.STATISTIC"), std::string::npos) << m3;
+}
+
 TEST(DesignFile, UnknownAlgorithmListsTheChoices) {
   const auto [m, line] = error_of("algorithm = \"simplex\"", kPreloadDesign);
   EXPECT_EQ(line, 4);

@@ -211,3 +211,39 @@ TEST(DesignRun, TheBestConfigFindsAFileThatSetNamed) {
   const auto again = hdisim::load_config(hdisim::run_schema(), dir / "out" / "best_config.toml", {}, reg2);
   EXPECT_EQ(fs::canonical(again.resolve(again.section("slider").string("abs"))), fs::canonical(dir / "abs" / "pad.toml"));
 }
+
+// The system shall give a design the statistics of a dynamic release (`hdisim run` of
+// the config), and they agree with the modes: the 41^2 slider released 2 nm above its
+// steady state settles at 8 mN, where `hdisim modes` damps every air-bearing mode
+// (second pitch zeta 0.008, its decay e^(-1.1e4 t) the slowest: 0.08 from the first
+// tenth's middle to the last's), and does not at 14.7 mN, where the second pitch grows
+// (zeta -0.0005) into a limit cycle.
+TEST(DesignRun, AReleaseSettlesWhereTheModesAreDampedAndNotWhereOneGrows) {
+  const fs::path dir = fresh_dir("release");
+  auto reg = registry();
+  const std::string text = std::string(kPreloadDesign) +
+                           "\n[[constraint]]\noutput = \"modes.second_pitch.damping_ratio\"\nlower = 0.0\n"
+                           "\n[[constraint]]\noutput = \"release.fh_min_m.last_tenth_peak_to_peak\"\nupper = 1e-9\n"
+                           "\n[[constraint]]\noutput = \"release.fh_min_m.first_tenth_peak_to_peak\"\nupper = 10e-9\n"
+                           "\n[set]\nsuspension.yaw_stiffness_N_m_rad = 3.3e-4\n"
+                           "dynamics.start_fh_offset_m = 2e-9\ndynamics.start_in_plane = \"static\"\n"
+                           "dynamics.dt_s = 2e-7\ndynamics.t_end_s = 0.25e-3\n";
+  std::string lower_bound = text;
+  lower_bound.replace(lower_bound.find("lower = 0.010"), 13, "lower = 0.005");
+  const auto d = hdisim::design::load_design(write_design(dir, "algorithm = \"cobyla\"", lower_bound), reg);
+  ASSERT_EQ(d.outputs().size(), 4u);  // steady.fh_min_m, the damping ratio, the two peak-to-peaks
+  const Evaluation damped = hdisim::design::evaluate(d, reg, {0.008}, dir / "scratch");
+  const Evaluation growing = hdisim::design::evaluate(d, reg, {0.0147}, dir / "scratch");
+  ASSERT_TRUE(damped.ok) << damped.cause;
+  ASSERT_TRUE(growing.ok) << growing.cause;
+  EXPECT_GT(damped.outputs[1], 0.004);
+  EXPECT_LT(growing.outputs[1], 0.0);
+  // The release starts 2 nm up: the first tenth swings by about that much in both.
+  for (const Evaluation* e : {&damped, &growing}) EXPECT_NEAR(e->outputs[3], 3e-9, 1e-9);
+  EXPECT_LT(damped.outputs[2] / damped.outputs[3], 0.2);
+  EXPECT_GT(growing.outputs[2] / growing.outputs[3], 0.8);
+  // The constraints judge it: the growing one breaks the settling bound (1 nm).
+  EXPECT_EQ(damped.violations[1], 0.0);
+  EXPECT_GT(growing.violations[1], 1.0);
+  EXPECT_EQ(growing.violations[2], 0.0);
+}

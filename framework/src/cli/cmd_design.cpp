@@ -7,9 +7,10 @@ namespace hdisim::cli {
 namespace {
 
 CommandSpec spec() {
-  CommandSpec s{"design", "Optimise a design: config and ABS keys against targets on steady, pressure and modes outputs.",
+  CommandSpec s{"design", "Optimise a design: config and ABS keys against targets on steady, pressure, modes and release (dynamic run) outputs.",
                 "DESIGN (TOML) names a base config, design variables (config or ABS keys with bounds, optionally a "
-                "linked group), objectives and constraints on outputs of steady, pressure and modes, and an NLopt "
+                "linked group), objectives and constraints on outputs of steady, pressure, modes and a release (`hdisim run` of the "
+                "config: its summary.json statistics), and an NLopt "
                 "algorithm (direct_l, bobyqa, cobyla, ...) with an evaluation budget (docs/design.md). Everything is "
                 "checked before any solve. Writes DIR/design.csv (one row per evaluation; a failed one is recorded "
                 "as infeasible with its cause), DIR/best_config.toml (+ best_abs.toml), DIR/convergence.csv/.png "

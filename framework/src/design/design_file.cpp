@@ -16,6 +16,8 @@
 #include "hdisim/config/schema.hpp"
 #include "hdisim/io/output_folder.hpp"
 #include "hdisim/design/design.hpp"
+#include "hdisim/dynamics/history.hpp"
+#include "hdisim/results/run_statistics.hpp"
 #include "hdisim/plugin/suggest.hpp"
 #include "hdisim/sections/run_schema.hpp"
 
@@ -167,8 +169,9 @@ struct Reader {
     const toml::source_region r = t.get("output")->source();
     const std::string expected =
         "expected steady.KEY (" + join(kSteady) + "), pressure.KEY (" + join(kPressure) +
-        "), modes.MODE.KEY (KEY " + join(kModeFields) + "; MODE e.g. first_pitch, roll, second_pitch) or "
-        "modes.min_damping_ratio";
+        "), modes.MODE.KEY (KEY " + join(kModeFields) + "; MODE e.g. first_pitch, roll, second_pitch), "
+        "modes.min_damping_ratio or release.SIGNAL.STATISTIC (SIGNAL a history.csv column, e.g. fh_min_m, "
+        "contact_N; STATISTIC " + join(signal_statistic_names()) + ")";
     const auto dot = o.path.find('.');
     if (dot == std::string::npos) diag.fail(what + ".output", r, what + " output '" + o.path + "': " + expected);
     o.command = o.path.substr(0, dot);
@@ -193,10 +196,18 @@ struct Reader {
           diag.fail(what + ".output", r, what + " output '" + o.path + "': " + why);
         pick(kModeFields, o.field, "a mode");
       }
+    } else if (o.command == "release") {
+      // release.SIGNAL.STATISTIC: summary.json's signals of the run (SIGNAL may hold no dot).
+      const auto d2 = rest.rfind('.');
+      if (d2 == std::string::npos) diag.fail(what + ".output", r, what + " output '" + o.path + "': " + expected);
+      pick(history_signals(), rest.substr(0, d2), "release (its signals: history.csv's columns)");
+      pick(signal_statistic_names(), rest.substr(d2 + 1), "a release signal");
+      o.field = rest;
     } else {
       diag.fail(what + ".output", r,
                 what + " output '" + o.path + "': unknown command '" + o.command + "'" +
-                    did_you_mean_then(o.command, {"steady", "pressure", "modes"}, "expected one of steady, pressure, modes"));
+                    did_you_mean_then(o.command, {"steady", "pressure", "modes", "release"},
+                                      "expected one of steady, pressure, modes, release"));
     }
     return o;
   }
@@ -391,6 +402,7 @@ std::vector<std::string> design_outputs() {
   for (const auto& k : kPressure) out.push_back("pressure." + k);
   for (const auto& k : kModeFields) out.push_back("modes.MODE." + k);
   out.push_back("modes.min_damping_ratio");
+  for (const auto& k : signal_statistic_names()) out.push_back("release.SIGNAL." + k);
   return out;
 }
 

@@ -1,5 +1,5 @@
 // One design evaluation: the config at x, then the solves its outputs need (steady,
-// pressure, modes), as `hdisim steady`, `pressure` and `modes` do them. Any failure
+// pressure, modes, release), as `hdisim steady`, `pressure`, `modes` and `run` do them. Any failure
 // (no equilibrium, a solver's, a state past a model's validity, a missing mode) is
 // the evaluation's cause, never an exception.
 #include <algorithm>
@@ -12,7 +12,9 @@
 #include "hdisim/assembly/model_range.hpp"
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/design/design.hpp"
+#include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/modes/modes_run.hpp"
+#include "hdisim/results/run_statistics.hpp"
 #include "hdisim/plugin/suggest.hpp"
 
 namespace hdisim::design {
@@ -124,6 +126,27 @@ Evaluation evaluate(const Design& d, PluginRegistry& registry, const std::vector
         zeta = std::min(zeta, md.damping_ratio);
       }
       if (!m.analysis.modes.empty()) v["modes.min_damping_ratio"] = zeta;
+    }
+    if (d.needs("release")) {
+      // `hdisim run` of the config ([dynamics]: its start, offsets, t_end_s), its
+      // history's statistics as summary.json has them: the same numbers as `hdisim run
+      // best_config.toml` (its steady start from [attitude] too, not from the steady
+      // output's state). A run that fails is a failed evaluation; one that snaps into
+      // contact is a result, for the constraints to judge.
+      const std::filesystem::path dir = scratch / "release";
+      std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+      DynamicRun run = make_run(config, registry, dir);
+      const DynamicRunResult r = run_dynamics(run.c, run.setup);
+      if (!r.failure.empty()) throw std::runtime_error("release: " + r.failure);
+      const HistoryTable h = read_history(dir / "history.csv");
+      if (h.rows() < 8)
+        throw std::runtime_error("release: " + std::to_string(h.rows()) +
+                                 " history rows, too few for statistics (8 needed): lengthen [dynamics] t_end_s");
+      const io::Json signals =
+          history_statistics(h, run.setup.dynamics.dt_s * run.setup.dynamics.output_every, dir / "spectra.csv");
+      for (const auto& [signal, stats] : signals.value().items())
+        for (const auto& stat : signal_statistic_names()) v["release." + signal + "." + stat] = stats[stat].get<double>();
     }
     for (std::size_t k = 0; k < names.size(); ++k) {
       const auto it = v.find(names[k]);

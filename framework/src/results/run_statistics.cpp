@@ -7,6 +7,12 @@
 
 namespace hdisim {
 
+const std::vector<std::string>& signal_statistic_names() {
+  static const std::vector<std::string> names = {"mean", "rms", "peak_to_peak", "first_tenth_peak_to_peak",
+                                                 "last_tenth_peak_to_peak", "min", "max"};
+  return names;
+}
+
 io::Json signal_statistics(const std::vector<double>& x, double dt) {
   double mean = 0, lo = INFINITY, hi = -INFINITY;
   for (double v : x) {
@@ -29,15 +35,10 @@ io::Json signal_statistics(const std::vector<double>& x, double dt) {
     return to > from ? b - a : 0.0;
   };
   const std::size_t tenth = std::max<std::size_t>(1, x.size() / 10);
-  return io::Json()
-      .set("mean", mean)
-      .set("rms", rms)
-      .set("peak_to_peak", hi - lo)
-      .set("first_tenth_peak_to_peak", pp(0, tenth))
-      .set("last_tenth_peak_to_peak", pp(x.size() - tenth, x.size()))
-      .set("min", lo)
-      .set("max", hi)
-      .set("peaks", io::Json::array(std::move(peaks)));
+  const double values[] = {mean, rms, hi - lo, pp(0, tenth), pp(x.size() - tenth, x.size()), lo, hi};
+  io::Json j;
+  for (std::size_t k = 0; k < signal_statistic_names().size(); ++k) j.set(signal_statistic_names()[k], values[k]);
+  return j.set("peaks", io::Json::array(std::move(peaks)));
 }
 
 io::Json history_statistics(const HistoryTable& h, double dt, const std::filesystem::path& spectra_csv) {

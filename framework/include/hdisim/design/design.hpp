@@ -1,6 +1,6 @@
 // `hdisim design DESIGN.toml` as a library call: a design file (a base config, design
 // variables on config or ABS keys, objectives and constraints on outputs of steady,
-// pressure and modes, an NLopt algorithm and a budget), checked as a whole before any
+// pressure, modes and a dynamic release, an NLopt algorithm and a budget), checked as a whole before any
 // solve, then optimised with one evaluation per row of design.csv (docs/design.md).
 #pragma once
 
@@ -45,10 +45,11 @@ struct Variable {
 };
 
 // An output of one evaluation: "steady.fh_min_m", "pressure.load_N",
-// "modes.first_pitch.frequency_Hz", "modes.min_damping_ratio" (design_outputs() lists them).
+// "modes.first_pitch.frequency_Hz", "modes.min_damping_ratio",
+// "release.fh_min_m.last_tenth_peak_to_peak" (design_outputs() lists them).
 struct Output {
   std::string path;
-  std::string command;  // steady, pressure or modes
+  std::string command;  // steady, pressure, modes or release
   std::string mode;     // modes.<mode>.<field>: the mode's id (first_pitch, roll, ...)
   std::string field;
 };

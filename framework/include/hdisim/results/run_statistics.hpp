@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "hdisim/dynamics/history.hpp"
@@ -16,6 +17,9 @@ namespace hdisim {
 // sinusoids, signal/spectrum.hpp, with 8 samples or more of a signal that varies)
 // of `x` sampled every `dt` seconds.
 io::Json signal_statistics(const std::vector<double>& x, double dt);
+
+// The scalar keys of signal_statistics, in its order (mean ... max; `peaks` aside).
+const std::vector<std::string>& signal_statistic_names();
 
 // Every signal of `history` defined for the case (finite throughout: no transducer, no
 // transducer column), with 8 rows or more: writes their spectra to `spectra_csv` and
