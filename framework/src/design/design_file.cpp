@@ -68,7 +68,8 @@ namespace {
 const std::vector<std::string> kSteady = {"fh_min_m",       "fh_tec_m",        "fh_transducer_m",
                                           "pitch_rad",      "roll_rad",        "air_load_N",
                                           "contact_load_N", "adhesion_load_N", "contact_area_m2",
-                                          "max_contact_pressure_Pa", "center_of_pressure_x_m"};
+                                          "max_contact_pressure_Pa", "center_of_pressure_x_m",
+                                          "snap_in_margin_m"};
 const std::vector<std::string> kPressure = {"load_N", "fh_min_m", "fh_transducer_m", "center_of_pressure_x_m",
                                             "center_of_pressure_y_m"};
 const std::vector<std::string> kModeFields = {"frequency_Hz", "damping_ratio", "growth_rate_1_s"};

@@ -15,6 +15,7 @@
 #include "hdisim/dynamics/dynamic_run.hpp"
 #include "hdisim/modes/modes_run.hpp"
 #include "hdisim/results/run_statistics.hpp"
+#include "hdisim/steady/snap_in_margin.hpp"
 #include "hdisim/plugin/suggest.hpp"
 
 namespace hdisim::design {
@@ -97,6 +98,8 @@ Evaluation evaluate(const Design& d, PluginRegistry& registry, const std::vector
       v["steady.contact_area_m2"] = sl.contact_area_m2;
       v["steady.max_contact_pressure_Pa"] = sl.max_contact_pressure_Pa;
       v["steady.center_of_pressure_x_m"] = s.loads.center_of_pressure_m[0];
+      if (std::find(names.begin(), names.end(), "steady.snap_in_margin_m") != names.end())
+        v["steady.snap_in_margin_m"] = snap_in_margin(steady_problem(c), r, so).margin_m;
     }
     if (d.needs("pressure")) {
       SliderCase c = make_case(config, registry);

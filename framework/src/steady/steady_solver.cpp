@@ -436,10 +436,11 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
 }
 
 std::array<double, 3> scaled_imbalance(const SteadyProblem& problem, const Attitude& attitude,
-                                       const SteadyOptions& options) {
+                                       const SteadyOptions& options, std::vector<double>* pressure_Pa) {
   SteadyRun run(problem, options);
   Eval e;
-  run.evaluate(attitude, {}, e);
+  run.evaluate(attitude, pressure_Pa ? std::span<const double>(*pressure_Pa) : std::span<const double>(), e);
+  if (pressure_Pa) *pressure_Pa = std::move(e.bearing.pressure_Pa);
   return e.scaled;
 }
 

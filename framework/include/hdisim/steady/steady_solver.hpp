@@ -91,9 +91,10 @@ SteadyResult solve_steady(const SteadyProblem& problem, const Attitude& initial,
 
 // The scaled imbalance [force / preload, moments / (preload L)] at one attitude, as
 // solve_steady measures it (one Reynolds solve): for a failure's hint, which inputs
-// change it most.
+// change it most. `pressure_Pa` (optional): the Reynolds solve starts from it when it
+// is not empty, and gets the solution (a sweep of nearby attitudes warm-starts each).
 std::array<double, 3> scaled_imbalance(const SteadyProblem& problem, const Attitude& attitude,
-                                       const SteadyOptions& options = {});
+                                       const SteadyOptions& options = {}, std::vector<double>* pressure_Pa = nullptr);
 // Air bearing only, no in-plane moments (the balance of CML's pressure-only solve).
 SteadyResult solve_steady(BearingSolver& solver, const SuspensionModel& suspension, const Attitude& initial,
                           const SteadyOptions& options = {});

@@ -1,0 +1,56 @@
+#include "hdisim/steady/snap_in_margin.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hdisim {
+
+SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& steady, const SteadyOptions& options,
+                            double search_m) {
+  const Attitude& state = steady.attitude;
+  SnapInMargin m;
+  // The scaled vertical imbalance (F_z - preload) / preload with the slider `d` lower:
+  // positive while the air and contact push it back up.
+  // A film that cannot be solved that deep ends the search: the margin is then the
+  // depth reached (a lower bound), as for no crossing within search_m.
+  // Each solve starts from the last one's film (the steady state's first): a cold start from
+  // ambient pressure may not find a film this close to contact.
+  bool failed = false;
+  std::vector<double> film = steady.bearing.pressure_Pa;
+  auto restoring = [&](double d) {
+    Attitude a = state;
+    a.fh_m -= d;
+    ++m.solves;
+    try {
+      return scaled_imbalance(problem, a, options, &film)[0];
+    } catch (const std::exception&) {
+      failed = true;
+      return 0.0;
+    }
+  };
+  double lo = 0, hi = 0;
+  for (double d = 0.025e-9;; d = std::min(2 * d, search_m)) {
+    if (restoring(d) <= 0) {
+      hi = d;
+      break;
+    }
+    lo = d;
+    if (d >= search_m) {
+      m.margin_m = search_m;
+      return m;
+    }
+  }
+  if (failed) {
+    m.margin_m = lo;
+    return m;
+  }
+  for (int k = 0; k < 5; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (restoring(mid) <= 0 ? hi : lo) = mid;
+  }
+  m.found = true;
+  m.margin_m = 0.5 * (lo + hi);
+  return m;
+}
+
+}  // namespace hdisim
