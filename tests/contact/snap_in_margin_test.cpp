@@ -4,7 +4,9 @@
 // (tests/modes) yet snaps into contact from a 0.3 nm and even a 0.1 nm release: its
 // margin is 0.105 nm (at 257^2; the net force, by `hdisim pressure` at the steady pitch
 // and roll, is +0.027 mN 0.05 nm down, +0.006 mN at 0.1 nm, -0.32 mN at 0.2 nm).
-// The seed configuration at 35 mN, which holds a 2 nm release, has none within 4 nm.
+// The seed configuration at 35 mN, which holds a 2 nm release, has none within 4 nm;
+// nor has the 3 mN design with a weaker attraction in contact (surface energy
+// difference 0.001 J/m^2 for 0.005: bounded at 2.75 MPa, not 30.7 MPa).
 #include <gtest/gtest.h>
 #include "../support/release_only.hpp"
 
@@ -70,4 +72,15 @@ TEST(SnapInMargin, TheSeedConfigurationHasNoneWithinFourNanometres) {
   EXPECT_DOUBLE_EQ(r.m.margin_m, 4e-9);
   EXPECT_GT(r.above[0], 0.0);
   EXPECT_GT(r.below[0], 0.0);
+}
+
+// The system shall tie the margin to the attraction near contact: with the bounded
+// law's contact value 11 times lower, the same 3 mN design has no snap-in within 4 nm.
+TEST(SnapInMargin, AWeakerAttractionInContactRemovesIt) {
+  HDISIM_RELEASE_ONLY();
+  const Margin r = margin_of({"slider.abs=\"abs/centre_cut_32um.toml\"", "suspension.preload_N=3.0e-3",
+                              "suspension.load_x_offset_m=-170e-6",
+                              "adhesion.bounded_intermolecular.surface_energy_difference_J_m2=0.001"});
+  EXPECT_FALSE(r.m.found);
+  EXPECT_DOUBLE_EQ(r.m.margin_m, 4e-9);
 }

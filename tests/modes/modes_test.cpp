@@ -370,6 +370,11 @@ TEST(Modes, TheCentreCut32umPadDampsEveryModeInContact) {
     }
   }
   EXPECT_GE(fast, 1);
+  // Damped modes, yet a static unstable equilibrium 0.1 nm below: its 0.1 and 0.3 nm
+  // releases snap in (docs/design.md, "Snap-in").
+  ASSERT_TRUE(r.snap_in.has_value());
+  EXPECT_TRUE(r.snap_in->found);
+  EXPECT_NEAR(r.snap_in->margin_m, 0.105e-9, 0.01e-9);
 }
 
 }  // namespace

@@ -38,6 +38,10 @@ const ParamTable<ModesOptions>& ModesOptions::table() {
            "rather than oscillates, mostly with the film's own pressure relaxation.")
         .positive()
         .max(1.0);
+    t.boolean("snap_in_margin", &ModesOptions::snap_in_margin,
+              "With at = steady, also find how far below the state (heave at its pitch and roll, the film at "
+              "rest) the attraction outweighs the air and contact forces: the static unstable equilibrium a "
+              "disturbance must not pass, which damped modes do not show (about ten more Reynolds solves).");
     return t;
   }();
   return table;

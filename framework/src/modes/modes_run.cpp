@@ -118,6 +118,12 @@ ModesRun run_modes(SliderCase& c, const RunConfig& config) {
   r.analysis = analyse_modes(m, r.options, c.slider);
   r.terms = m.terms;
   r.film_by_region = film_work_by_region(r.analysis, c);
+  // Last: its solves move the bearing solver's warm state, which the film model had used.
+  if (r.from_steady && r.options.snap_in_margin) {
+    t0 = std::chrono::steady_clock::now();
+    r.snap_in = snap_in_margin(steady_problem(c), r.steady, SteadyOptions::from(config.section("steady")));
+    r.snap_in_s = seconds_since(t0);
+  }
   return r;
 }
 
@@ -132,6 +138,11 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
       .set("stable", a.stable)
       .set("verdict", a.verdict)
       .set("band_Hz", std::vector<double>{r.options.f_min_Hz, r.options.f_max_Hz});
+  if (r.snap_in)
+    j.set("snap_in_margin_m", r.snap_in->margin_m)
+        .set("snap_in_found", r.snap_in->found)
+        .set("snap_in_note", "heave below the state, at its pitch and roll with the film at rest, to the static "
+                             "unstable equilibrium; without snap_in_found a lower bound (the search's end)");
   std::vector<io::Json> modes;
   for (std::size_t k = 0; k < a.modes.size(); ++k) {
     const Mode& m = a.modes[k];
@@ -184,6 +195,7 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
       .set("steady_s", r.steady_s)
       .set("linearise_s", r.linearise_s)
       .set("modes_s", a.wall_s)
+      .set("snap_in_s", r.snap_in_s)
       .set("film_coefficients", "film_coefficients.csv");
   return j;
 }
@@ -214,6 +226,14 @@ void write_film_coefficients(const std::filesystem::path& file, const ModalAnaly
   io::write_table_csv(file, table);
 }
 
+namespace {
+std::string fixed2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+}  // namespace
+
 std::string modes_table(const ModesRun& r, const SliderCase& c) {
   const ModalAnalysis& a = r.analysis;
   std::string s;
@@ -239,6 +259,18 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
     s += line;
   }
   s += "  " + a.verdict + "\n";
+  if (r.snap_in) {
+    if (r.snap_in->found)
+      std::snprintf(line, sizeof line,
+                    "  snap-in margin %.3f nm: that far below the state the attraction outweighs the air and contact "
+                    "forces (a static unstable equilibrium); a disturbance past it pulls the slider into contact, "
+                    "whatever the modes' damping\n",
+                    r.snap_in->margin_m * 1e9);
+    else
+      std::snprintf(line, sizeof line, "  snap-in margin: no unstable equilibrium within %.3g nm below the state\n",
+                    r.snap_in->margin_m * 1e9);
+    s += line;
+  }
   // Where the film drives each growing mode: its five largest regions.
   for (std::size_t k = 0; k < a.modes.size(); ++k) {
     const Mode& m = a.modes[k];
@@ -253,8 +285,9 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
     s += "\n";
   }
   std::snprintf(line, sizeof line,
-                "  film model: %d shifts, basis %d, tolerance %.0e; steady %.2f s, linearisation %.2f s, modes %.2f s\n",
-                a.film_shifts, a.film_basis, r.options.tolerance, r.steady_s, r.linearise_s, a.wall_s);
+                "  film model: %d shifts, basis %d, tolerance %.0e; steady %.2f s, linearisation %.2f s, modes %.2f s%s\n",
+                a.film_shifts, a.film_basis, r.options.tolerance, r.steady_s, r.linearise_s, a.wall_s,
+                r.snap_in ? (", snap-in margin " + fixed2(r.snap_in_s) + " s").c_str() : "");
   s += line;
   return s;
 }

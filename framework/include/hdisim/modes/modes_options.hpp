@@ -21,6 +21,7 @@ struct ModesOptions {
   // relaxation roots reach 0.10-0.18 (docs/physics/modes.md), so the cut sits between.
   double min_participation = 0.5;
   double max_damping_ratio = 0.3;         // more damped roots are relaxation, not oscillation
+  bool snap_in_margin = true;             // from steady: the distance to snap-in below the state
 
   // [modes]: one declaration per key (ParamTable; defaults are the initializers above).
   static const ParamTable<ModesOptions>& table();

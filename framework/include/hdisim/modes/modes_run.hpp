@@ -5,12 +5,14 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "hdisim/assembly/slider_case.hpp"
 #include "hdisim/config/run_config.hpp"
 #include "hdisim/io/json.hpp"
 #include "hdisim/modes/modal_analysis.hpp"
+#include "hdisim/steady/snap_in_margin.hpp"
 
 namespace hdisim {
 
@@ -19,6 +21,8 @@ struct ModesRun {
   ModalAnalysis analysis;
   bool from_steady = false;
   SteadyResult steady;       // when from_steady
+  std::optional<SnapInMargin> snap_in;  // when from_steady and [modes] snap_in_margin
+  double snap_in_s = 0;      // its wall time
   double steady_s = 0;       // wall time of the steady solve
   double linearise_s = 0;    // of the surface differences and the film's reduced model
   std::vector<LinearTerm> terms;  // the frequency-independent terms, for the report
