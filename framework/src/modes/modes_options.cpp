@@ -41,7 +41,7 @@ const ParamTable<ModesOptions>& ModesOptions::table() {
     t.boolean("snap_in_margin", &ModesOptions::snap_in_margin,
               "With at = steady, also find how far below the state (heave at its pitch and roll, the film at "
               "rest) the attraction outweighs the air and contact forces: the static unstable equilibrium a "
-              "disturbance must not pass, which damped modes do not show (about ten more Reynolds solves).");
+              "disturbance must not pass, which damped modes do not show (9 to 20 more Reynolds solves, warm-started).");
     return t;
   }();
   return table;

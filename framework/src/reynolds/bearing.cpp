@@ -137,11 +137,23 @@ class NearestSample final : public RecessMap {
   const Level& lv_;
 };
 
+// "35.1, 27.2 x99" for a stalled iteration: a run of equal printed values once, counted.
 std::string history_text(const std::vector<double>& h) {
-  std::ostringstream os;
-  os.precision(3);
-  for (std::size_t k = 0; k < h.size(); ++k) os << (k ? ", " : "") << h[k];
-  return os.str();
+  std::vector<std::string> v;
+  for (double x : h) {
+    std::ostringstream os;
+    os.precision(3);
+    os << x;
+    v.push_back(os.str());
+  }
+  std::string out;
+  for (std::size_t k = 0; k < v.size();) {
+    std::size_t n = 1;
+    while (k + n < v.size() && v[k + n] == v[k]) ++n;
+    out += (k ? ", " : "") + v[k] + (n > 2 ? " x" + std::to_string(n) : n == 2 ? ", " + v[k] : "");
+    k += n;
+  }
+  return out;
 }
 
 }  // namespace

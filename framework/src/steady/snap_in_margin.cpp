@@ -5,6 +5,12 @@
 
 namespace hdisim {
 
+namespace {
+// Steps double from 0.025 nm up to this, then stay: a dip of the net force narrower
+// than a step deep in contact would be missed, so the step stays short of a nanometre.
+constexpr double kMaxStep_m = 0.4e-9;
+}  // namespace
+
 SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& steady, const SteadyOptions& options,
                             double search_m) {
   const Attitude& state = steady.attitude;
@@ -29,7 +35,7 @@ SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& st
     }
   };
   double lo = 0, hi = 0;
-  for (double d = 0.025e-9;; d = std::min(2 * d, search_m)) {
+  for (double d = 0.025e-9;; d = std::min(d + std::min(d, kMaxStep_m), search_m)) {
     if (restoring(d) <= 0) {
       hi = d;
       break;

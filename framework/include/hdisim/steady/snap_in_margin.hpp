@@ -17,10 +17,11 @@ struct SnapInMargin {
   int solves = 0;        // Reynolds solves taken
 };
 
-// `steady`: a converged steady state of `problem` (its attitude and film). Steps down by 0.025 nm, doubling
-// to `search_m` (4 nm: past the seed's 2 nm release), until the scaled vertical imbalance stops pushing the slider back up,
-// then bisects that bracket to 1/32 of it. (A pair of crossings inside one step would
-// be missed: the steps are finer than the attraction's decay length near contact.)
+// `steady`: a converged steady state of `problem` (its attitude and film). Steps down
+// by 0.025 nm, doubling to steps of 0.4 nm, to `search_m` (4 nm: past the seed's 2 nm
+// release) until the scaled vertical imbalance stops pushing the slider back up, then
+// bisects that bracket to 1/32 of it: 9 to 20 Reynolds solves. (A dip of the net
+// force narrower than a step, between two depths where it pushes back, would be missed.)
 SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& steady, const SteadyOptions& options = {},
                             double search_m = 4e-9);
 
