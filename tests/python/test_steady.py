@@ -55,7 +55,7 @@ def test_modes_equals_cli_modes_json(hdisim_module, tmp_path):
     expected = read_json(tmp_path / "modes.json")
     got = hdisim_module.load(CONFIG, set=SMALL).modes()
     # The wall times of its parts differ between any two solves; all else is equal.
-    timing = ("steady_s", "linearise_s", "modes_s")
+    timing = ("steady_s", "linearise_s", "modes_s", "snap_in_s")
     got_film, expected_film = got.data["film_model"], expected["film_model"]
     assert without(got.data, *timing, "film_model") == without(expected, *timing, "film_model")
     assert without(got_film, "build_s") == without(expected_film, "build_s")
