@@ -247,3 +247,40 @@ TEST(DesignRun, AReleaseSettlesWhereTheModesAreDampedAndNotWhereOneGrows) {
   EXPECT_GT(growing.violations[1], 1.0);
   EXPECT_EQ(growing.violations[2], 0.0);
 }
+
+// The system shall solve the film where the Krylov directions stall Newton. A point
+// of a DIRECT-L search of the micro-trailing-pad family (configs/femto_mtp.toml, 129^2;
+// 53 of its 300 evaluations failed so): the 65^2 sequencing level took steps of 0.23,
+// 0.095, 0.011, ... of Newton's for 100 iterations, "residual 1.29 x101"; with LU steps
+// after two steps under 0.1 it converges in three more.
+TEST(DesignRun, APadThatStalledTheKrylovNewtonIsSolved) {
+  const fs::path dir = fresh_dir("krylov_stall");
+  auto reg = registry();
+  const fs::path file = dir / "design.toml";
+  std::ofstream(file)
+      << "[design]\nconfig = \"" << HDISIM_SOURCE_DIR << "/configs/femto_mtp.toml\"\nalgorithm = \"cobyla\"\n"
+      << "output_dir = \"" << (dir / "out").string() << "\"\n"
+      << "[set]\ngrid.nx = 129\ngrid.ny = 129\noutput.plots = false\n"
+      << "[[variable]]\nname = \"pad_half_width_m\"\n"
+      << "keys = [\"abs.region[trailing pad].polygon_m[0][1]\", \"abs.region[trailing pad].polygon_m[1][1]\", "
+         "\"abs.region[trailing pad].polygon_m[2][1]\", \"abs.region[trailing pad].polygon_m[3][1]\"]\n"
+      << "scale = [-1.0, -1.0, 1.0, 1.0]\nlower = 30e-6\nupper = 80e-6\n"
+      << "[[variable]]\nname = \"pad_leading_edge_m\"\n"
+      << "keys = [\"abs.region[trailing pad].polygon_m[0][0]\", \"abs.region[trailing pad].polygon_m[3][0]\"]\n"
+      << "lower = 0.64e-3\nupper = 0.79e-3\n"
+      << "[[variable]]\nname = \"trailing_step_depth_m\"\nkey = \"abs.region[trailing step].depth_m\"\n"
+      << "lower = 0.1e-6\nupper = 0.6e-6\n"
+      << "[[variable]]\nname = \"cavity_depth_m\"\nkey = \"abs.base_depth_m\"\nlower = 0.8e-6\nupper = 3.0e-6\n"
+      << "[[variable]]\nname = \"rail_end_m\"\n"
+      << "keys = [\"abs.region[side rail ID].polygon_m[1][0]\", \"abs.region[side rail ID].polygon_m[2][0]\", "
+         "\"abs.region[side rail OD].polygon_m[1][0]\", \"abs.region[side rail OD].polygon_m[2][0]\"]\n"
+      << "lower = 0.25e-3\nupper = 0.62e-3\n"
+      << "[[objective]]\noutput = \"pressure.load_N\"\ntarget = 0.03\n";
+  const auto d = hdisim::design::load_design(file, reg);
+  const Evaluation e =
+      hdisim::design::evaluate(d, reg, {55e-6, 0.715e-3, 1.8333333333333333e-07, 1.9e-6, 0.435e-3}, dir / "scratch");
+  ASSERT_TRUE(e.ok) << e.cause;
+  // At [attitude] (10 nm, 100 urad) this pad carries a few mN; the solve is what is tested.
+  EXPECT_GT(e.outputs[0], 1e-3);
+  EXPECT_LT(e.outputs[0], 0.1);
+}

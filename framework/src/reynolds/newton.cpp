@@ -142,6 +142,12 @@ class NewtonRun {
       } else {
         failed_searches_ = 0;
       }
+      // Steps cut to under a tenth twice in a row: the Krylov direction, accurate to
+      // the forcing term in its own norm, points off where the max-norm residual sits
+      // (seen on a 65^2 sequencing level: steps 0.23, 0.095, 0.011, ... for 100
+      // iterations, where LU's steps are whole). The rest of this solve takes LU steps.
+      small_steps_ = search.alpha < 0.1 ? small_steps_ + 1 : 0;
+      if (small_steps_ >= 2 && linear_.keeps_preconditioner()) exact_ = true;
       std::swap(P_, w_.P_trial);
       std::swap(w_.R, w_.R_trial);
       if (have_jacobian_) std::swap(w_.J, w_.J_trial);
@@ -211,11 +217,12 @@ class NewtonRun {
   // The linear solve into dP: under the preconditioner of an earlier Jacobian while it
   // still converges about as fast as when it was built (a nearby attitude, the next
   // time step, the next Newton step), rebuilt when it slows down or fails; the direct
-  // LU when the iterative solver stalls. Returns the iterations, < 0 when even that
+  // LU when the iterative solver stalls, or Newton does on its directions (exact_). Returns the iterations, < 0 when even that
   // failed. `fresh`: the preconditioner was built for this step.
   int solve_linear(double eta, bool& fresh) {
     lap(clock_, other_);
-    if (!lagged_ || !w_.preconditioner_ready || w_.preconditioner_stale) {
+    if (exact_) {
+    } else if (!lagged_ || !w_.preconditioner_ready || w_.preconditioner_stale) {
       rebuild(fresh);
       w_.preconditioner_stale = false;
       w_.preconditioner_ready = true;
@@ -230,10 +237,10 @@ class NewtonRun {
     const int budget = fresh || !(w_.fresh_rate > 0)
                            ? 0
                            : std::max(10, int(std::ceil(3 * -std::log10(eta) / w_.fresh_rate)));
-    int li = linear_.solve(w_.rhs, w_.dP, eta, false, budget);
+    int li = exact_ ? -1 : linear_.solve(w_.rhs, w_.dP, eta, false, budget);
     lap(clock_, w_.solve_s);
     int spent = li < 0 ? budget : 0, last = li;
-    if (li < 0 && lagged_ && !fresh) {
+    if (li < 0 && lagged_ && !fresh && !exact_) {
       // New aggregates too: the old ones may come from a far-away iterate (the first
       // of a cold start).
       rebuild(fresh);
@@ -327,6 +334,8 @@ class NewtonRun {
   double other_ = 0;  // time outside the evaluations and solves
   double prev_ = 0;   // the last iteration's scaled residual
   int failed_searches_ = 0;
+  int small_steps_ = 0;  // consecutive accepted steps under 0.1 of Newton's
+  bool exact_ = false;   // the direct LU for the rest of this solve
   // What is known at P: R and J together (the accepted first line-search trial
   // evaluated both), or R alone (a trial expected to converge skipped J; the scales
   // of the convergence test are then the last Jacobian's).
