@@ -44,7 +44,8 @@ Margin margin_of(std::vector<std::string> overrides) {
     (f < 1 ? out.above : out.below) = hdisim::scaled_imbalance(hdisim::steady_problem(c), a, so, &film);
   }
   std::printf("snap-in margin %.4f nm (%s, %d solves); scaled force 10 %% above %.3g, below %.3g\n",
-              out.m.margin_m * 1e9, out.m.found ? "found" : "none within the search", out.m.solves, out.above[0],
+              out.m.margin_m * 1e9, out.m.found ? "found" : out.m.film_failed ? "the film failed deeper" : "none within the search",
+              out.m.solves, out.above[0],
               out.below[0]);
   return out;
 }
@@ -69,6 +70,7 @@ TEST(SnapInMargin, TheCentreCut32umPadSnapsInWithinATenthOfANanometre) {
 TEST(SnapInMargin, TheSeedConfigurationHasNoneWithinFourNanometres) {
   const Margin r = margin_of({"grid.nx=129", "grid.ny=129"});
   EXPECT_FALSE(r.m.found);
+  EXPECT_FALSE(r.m.film_failed);  // solved all the way down
   EXPECT_DOUBLE_EQ(r.m.margin_m, 4e-9);
   EXPECT_GT(r.above[0], 0.0);
   EXPECT_GT(r.below[0], 0.0);
@@ -82,5 +84,17 @@ TEST(SnapInMargin, AWeakerAttractionInContactRemovesIt) {
                               "suspension.load_x_offset_m=-170e-6",
                               "adhesion.bounded_intermolecular.surface_energy_difference_J_m2=0.001"});
   EXPECT_FALSE(r.m.found);
+  EXPECT_FALSE(r.m.film_failed);
   EXPECT_DOUBLE_EQ(r.m.margin_m, 4e-9);
+}
+
+// The system shall say when the search stopped because the film could not be solved
+// deeper (here: no spacing floor, so the trailing pad reaching the disk ends it), and
+// give the depth reached as a lower bound.
+TEST(SnapInMargin, AFilmThatCannotBeSolvedDeeperEndsTheSearchAsALowerBound) {
+  const Margin r = margin_of({"grid.nx=129", "grid.ny=129", "solver.spacing_floor_m=0"});
+  EXPECT_FALSE(r.m.found);
+  EXPECT_TRUE(r.m.film_failed);
+  EXPECT_GT(r.m.margin_m, 0.1e-9);
+  EXPECT_LT(r.m.margin_m, 0.6e-9);  // short of the 0.57 nm minimum spacing
 }

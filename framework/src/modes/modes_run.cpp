@@ -141,6 +141,7 @@ io::Json modes_json(const ModesRun& r, const SliderCase& c) {
   if (r.snap_in)
     j.set("snap_in_margin_m", r.snap_in->margin_m)
         .set("snap_in_found", r.snap_in->found)
+        .set("snap_in_film_failed", r.snap_in->film_failed)
         .set("snap_in_note", "heave below the state, at its pitch and roll with the film at rest, to the static "
                              "unstable equilibrium; without snap_in_found a lower bound (the search's end)");
   std::vector<io::Json> modes;
@@ -267,8 +268,9 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
                     "whatever the modes' damping\n",
                     r.snap_in->margin_m * 1e9);
     else
-      std::snprintf(line, sizeof line, "  snap-in margin: no unstable equilibrium within %.3g nm below the state\n",
-                    r.snap_in->margin_m * 1e9);
+      std::snprintf(line, sizeof line, "  snap-in margin: no unstable equilibrium within %.3g nm below the state%s\n",
+                    r.snap_in->margin_m * 1e9,
+                    r.snap_in->film_failed ? " (the film could not be solved deeper: a lower bound)" : "");
     s += line;
   }
   // Where the film drives each growing mode: its five largest regions.

@@ -48,6 +48,7 @@ SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& st
   }
   if (failed) {
     m.margin_m = lo;
+    m.film_failed = true;
     return m;
   }
   for (int k = 0; k < 5; ++k) {

@@ -14,6 +14,7 @@ struct SnapInMargin {
   // or the depth reached when the film could not be solved deeper (both lower bounds).
   double margin_m = 0;
   bool found = false;    // an unstable equilibrium within search_m
+  bool film_failed = false;  // the search ended where the film could not be solved
   int solves = 0;        // Reynolds solves taken
 };
 
