@@ -65,6 +65,9 @@ Evaluation evaluate(const Design& d, PluginRegistry& registry, const std::vector
   try {
     std::vector<std::string> extra;
     if (cores > 0) extra.push_back("solver.threads=" + std::to_string(cores));
+    // run_modes would also find the snap-in margin, which no modes output reads (it is
+    // steady.snap_in_margin_m): 9 to 20 Reynolds solves saved per evaluation.
+    if (d.needs("modes")) extra.push_back("modes.snap_in_margin=false");
     const RunConfig config = config_at(d, registry, x, scratch, extra);
     std::map<std::string, double> v;
     std::optional<Attitude> steady_attitude;

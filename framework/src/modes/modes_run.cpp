@@ -227,14 +227,6 @@ void write_film_coefficients(const std::filesystem::path& file, const ModalAnaly
   io::write_table_csv(file, table);
 }
 
-namespace {
-std::string fixed2(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
-}  // namespace
-
 std::string modes_table(const ModesRun& r, const SliderCase& c) {
   const ModalAnalysis& a = r.analysis;
   std::string s;
@@ -286,10 +278,11 @@ std::string modes_table(const ModesRun& r, const SliderCase& c) {
     }
     s += "\n";
   }
+  char snap[48] = "";
+  if (r.snap_in) std::snprintf(snap, sizeof snap, ", snap-in margin %.2f s", r.snap_in_s);
   std::snprintf(line, sizeof line,
                 "  film model: %d shifts, basis %d, tolerance %.0e; steady %.2f s, linearisation %.2f s, modes %.2f s%s\n",
-                a.film_shifts, a.film_basis, r.options.tolerance, r.steady_s, r.linearise_s, a.wall_s,
-                r.snap_in ? (", snap-in margin " + fixed2(r.snap_in_s) + " s").c_str() : "");
+                a.film_shifts, a.film_basis, r.options.tolerance, r.steady_s, r.linearise_s, a.wall_s, snap);
   s += line;
   return s;
 }

@@ -217,18 +217,20 @@ class NewtonRun {
   // The linear solve into dP: under the preconditioner of an earlier Jacobian while it
   // still converges about as fast as when it was built (a nearby attitude, the next
   // time step, the next Newton step), rebuilt when it slows down or fails; the direct
-  // LU when the iterative solver stalls, or Newton does on its directions (exact_). Returns the iterations, < 0 when even that
-  // failed. `fresh`: the preconditioner was built for this step.
+  // LU when the iterative solver stalls, or when Newton stalls on its directions
+  // (exact_). Returns the iterations, < 0 when even that failed. `fresh`: the
+  // preconditioner was built for this step.
   int solve_linear(double eta, bool& fresh) {
     lap(clock_, other_);
-    if (exact_) {
-    } else if (!lagged_ || !w_.preconditioner_ready || w_.preconditioner_stale) {
-      rebuild(fresh);
-      w_.preconditioner_stale = false;
-      w_.preconditioner_ready = true;
-    } else {
-      linear_.set_operator(w_.J, w_.scale);
-      lap(clock_, w_.setup_s);
+    if (!exact_) {
+      if (!lagged_ || !w_.preconditioner_ready || w_.preconditioner_stale) {
+        rebuild(fresh);
+        w_.preconditioner_stale = false;
+        w_.preconditioner_ready = true;
+      } else {
+        linear_.set_operator(w_.J, w_.scale);
+        lap(clock_, w_.setup_s);
+      }
     }
     // A lagged preconditioner gets a budget of three times the iterations it needed
     // per digit when it was built; beyond it, rebuild and start again (going on from

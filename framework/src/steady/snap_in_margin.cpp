@@ -16,11 +16,12 @@ SnapInMargin snap_in_margin(const SteadyProblem& problem, const SteadyResult& st
   const Attitude& state = steady.attitude;
   SnapInMargin m;
   // The scaled vertical imbalance (F_z - preload) / preload with the slider `d` lower:
-  // positive while the air and contact push it back up.
-  // A film that cannot be solved that deep ends the search: the margin is then the
-  // depth reached (a lower bound), as for no crossing within search_m.
-  // Each solve starts from the last one's film (the steady state's first): a cold start from
-  // ambient pressure may not find a film this close to contact.
+  // positive while the air and contact push it back up. Each solve starts from the
+  // last one's film (the steady state's first): a cold start from ambient pressure may
+  // not find a film this close to contact. A film that cannot be solved counts as "not
+  // pushed back": while stepping it ends the search (the depth reached is the margin, a
+  // lower bound); while bisecting it can only move the bracket's upper end down, inside
+  // a bracket whose crossing the stepping already found.
   bool failed = false;
   std::vector<double> film = steady.bearing.pressure_Pa;
   auto restoring = [&](double d) {
