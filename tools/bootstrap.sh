@@ -39,7 +39,7 @@ case "$mode" in
     echo "== main job: the seed's initial-excitation run (Fig. 3) of the femto micro-trailing-pad slider"
     echo "   in partial contact, on the 129 x 129 grid (within 4 % of 257 x 257 at steady state): first its"
     echo "   modes about the steady state (seconds), then 0.4 ms of flight in 25 ns steps refined around the"
-    echo "   pad's impacts (about 23,000 sub-steps, about 3.5 minutes on an idle 2-core machine; Ctrl-C stops it"
+    echo "   pad's impacts (about 23,000 sub-steps, about 3 minutes on an idle 2-core machine; Ctrl-C stops it"
     echo "   with a checkpoint and prints the command that continues it)"
     build/bin/hdisim modes configs/femto_mtp.toml --set grid.nx=129 --set grid.ny=129   # into out/femto_mtp/modes
     build/bin/hdisim run configs/femto_mtp.toml --set grid.nx=129 --set grid.ny=129     # into out/femto_mtp/run

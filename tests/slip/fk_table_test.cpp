@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "fk_reference.hpp"
 #include "slip_common/fk_exact.hpp"
@@ -32,6 +34,12 @@ Eval at(double D) {
   table().eval(D, e.q, e.dq);
   return e;
 }
+std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
 // Q_p and dQ_p/dD from Qbar = 6 Q_p/D.
 double qp_of(double D) { return D * at(D).q / 6; }
 double dqp_of(double D) {
@@ -40,7 +48,7 @@ double dqp_of(double D) {
 }
 
 // Against the direct evaluation inside every cell (quarter points, where a cubic
-// Hermite piece is least accurate): measured 2.3e-9 on Qbar, 8.5e-7 on dQbar/dD
+// Hermite piece is least accurate): measured 1.5e-11 on Qbar, 5.1e-9 on dQbar/dD
 // (largest near D = 1e3, where the derivative itself is ~6e-6).
 TEST(FkTable, MatchesExactInsideEveryCell) {
   const FkExact exact;
@@ -55,30 +63,42 @@ TEST(FkTable, MatchesExactInsideEveryCell) {
       worst = std::max(worst, std::fabs(e.q / q - 1));
       worst_d = std::max(worst_d, std::fabs(e.dq / dq - 1));
     }
-  RecordProperty("max_rel_error_qbar", std::to_string(worst));
-  RecordProperty("max_rel_error_dqbar", std::to_string(worst_d));
-  EXPECT_LT(worst, 3e-9);
-  EXPECT_LT(worst_d, 1.2e-6);
+  RecordProperty("max_rel_error_qbar", sci(worst));
+  std::printf("%s %s\n", "max_rel_error_qbar", sci(worst).c_str());
+  RecordProperty("max_rel_error_dqbar", sci(worst_d));
+  std::printf("%s %s\n", "max_rel_error_dqbar", sci(worst_d).c_str());
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(worst_d, 3e-8);
 }
 
 // The 14 printed references: their rounding (half a unit of the 5th decimal) bounds
-// the comparison; the table's own error adds < 3e-9 relative.
+// the comparison; the table's own error adds < 1e-10 relative.
 TEST(FkTable, MatchesPhysicsTable) {
   double worst = 0;
   for (const auto& r : kPhysicsTable) {
-    EXPECT_NEAR(qp_of(r.D), r.qp, 5e-6 + 3e-9 * r.qp) << "D = " << r.D;
+    EXPECT_NEAR(qp_of(r.D), r.qp, 5e-6 + 1e-10 * r.qp) << "D = " << r.D;
     worst = std::max(worst, std::fabs(qp_of(r.D) / r.qp - 1));
   }
-  RecordProperty("max_rel_error_vs_physics_table", std::to_string(worst));
+  RecordProperty("max_rel_error_vs_physics_table", sci(worst));
+  std::printf("%s %s\n", "max_rel_error_vs_physics_table", sci(worst).c_str());
 }
 
-// The 20-digit references, across and beyond the table (D = 1e-8 is its first node,
-// D = 1e3 its last).
+// The 20-digit references, across and beyond the table (2^-27 = 7.5e-9 is its first
+// node, 2^10 its last).
 TEST(FkTable, MatchesHighPrecisionValues) {
+  double worst = 0, worst_d = 0;
   for (const auto& r : kFkReference) {
-    EXPECT_NEAR(qp_of(r.D) / r.qp, 1.0, 3e-9) << "D = " << r.D;
+    // dQ_p/dD relative to itself: it vanishes at the Knudsen minimum (D = 1.0734), and
+    // the references include D = 1.13 (measured 2.7e-7 there).
+    EXPECT_NEAR(qp_of(r.D) / r.qp, 1.0, 1e-10) << "D = " << r.D;
     EXPECT_NEAR(dqp_of(r.D) / r.dqp_dD, 1.0, 1e-6) << "D = " << r.D;
+    worst = std::max(worst, std::fabs(qp_of(r.D) / r.qp - 1));
+    worst_d = std::max(worst_d, std::fabs(dqp_of(r.D) / r.dqp_dD - 1));
   }
+  RecordProperty("max_rel_error_qp", sci(worst));
+  std::printf("%s %s\n", "max_rel_error_qp", sci(worst).c_str());
+  RecordProperty("max_rel_error_dqp", sci(worst_d));
+  std::printf("%s %s\n", "max_rel_error_dqp", sci(worst_d).c_str());
   // Beyond both ends: the two-term expansion (error O(D^2 ln^3 D)) and the rational form.
   EXPECT_NEAR(qp_of(1e-10), static_cast<double>(hdisim::slip::fk_small_d(1e-10L).qp), 1e-15);
   EXPECT_NEAR(qp_of(5e3) / static_cast<double>(FkExact::by_rational(5e3L).qp), 1.0, 1e-15);
@@ -179,7 +199,7 @@ TEST(FkTable, ConstructionIsCheap) {
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / reps;
-  RecordProperty("construction_ms", std::to_string(ms));
+  RecordProperty("construction_ms", sci(ms));
   std::printf("FkTable construction: %.2f ms\n", ms);
   EXPECT_LT(ms, 50.0);
 }
@@ -218,7 +238,8 @@ TEST(FkTable, FieldPassAgreesWithEvalEverywhere) {
     worst = std::max(worst, std::fabs(q[k] / e.q - 1));
     if (e.dq != 0) worst_d = std::max(worst_d, std::fabs(dq[k] / e.dq - 1));
   }
-  RecordProperty("max_rel_difference", std::to_string(worst));
+  RecordProperty("max_rel_difference", sci(worst));
+  std::printf("%s %s\n", "max_rel_difference", sci(worst).c_str());
   EXPECT_LT(worst, 2e-14);
   EXPECT_LT(worst_d, 2e-14);
 }

@@ -143,7 +143,20 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
     }
     trial_dt_s_ = dt;
     if (warm_trial) {
-      c_.solver->solve_into(trial_, a, trial_.pressure_Pa, z, &tr);
+      // The last trial's film with its p h kept and divided by the spacing at this
+      // attitude, as the first trial does: the squeeze term dominates the film over a
+      // step, and p h is what it holds. On the main job's impacts the second trial then
+      // starts at a residual 100-1000 times smaller than from the last trial's p (a
+      // fifth of them within the film tolerance already), and 14 % fewer Newton steps
+      // (docs/performance.md, "Time steps").
+      const double f = std::max(c_.solver->options().spacing_floor_m, 1e-12);
+      rigid_spacing_field(c_, a, z, new_h_);
+      const std::vector<double>& p = trial_.pressure_Pa;
+      const std::vector<double>& h1 = trial_.spacing_m;
+      start_p_.resize(p.size());
+      for (std::size_t k = 0; k < p.size(); ++k)
+        start_p_[k] = std::max(p[k] * std::max(h1[k], f) / std::max(new_h_[k], f), 0.5 * p[k]);
+      c_.solver->solve_into(trial_, a, start_p_, z, &tr);
     } else if (have_previous_) {
       // Lagrange through (0, ph), (-h1, ph1), (-h1 - h2, ph2) at dt, or the line
       // through the first two.

@@ -272,9 +272,11 @@ struct BearingSolver::Impl {
     n.verbose = opt.verbose;
     n.reuse_preconditioner = opt.reuse_preconditioner;
     // A time step's film starts extrapolated to r ~ 1e-3 against a film tolerance of
-    // 3e-6: at eta = r its first Newton step landed at ~5e-6 and a second one
-    // followed; at 0.1 r one step does, in about the same FGMRES iterations
-    // (docs/performance.md, "Time steps"). Steady solves keep Eisenstat-Walker's r: a
+    // 3e-6: its first linear solve goes to tolerance / (2 r) of the residual, between
+    // 0.1 r and r (newton.cpp), so that one Newton step lands within the tolerance in
+    // the fewest FGMRES iterations (2.2 per step on the CML femto at 257^2, against 2.9
+    // at 0.1 r; at r alone the steps in contact took more Newton steps;
+    // docs/performance.md, "Time steps"). Steady solves keep Eisenstat-Walker's r: a
     // design evaluation near a fold (docs/design.md's example) took another path to
     // "no equilibrium" with 0.1 r.
     n.first_forcing = transient ? 0.1 : 1.0;
@@ -313,11 +315,14 @@ struct BearingSolver::Impl {
   void prepare(Stage& s, const Attitude& a, std::span<const double> z, const Transient* tr, bool cold) {
     const bool finest = &s == &stages.back();
     // The squeeze term adds sigma A H / dt to the diagonal, which changes which
-    // couplings are strong: a new preconditioner when the time step changes much (or
-    // the steady problem becomes transient or back), and after a cold start.
+    // couplings are strong: a new preconditioner when the time step changes by more than
+    // a quarter (or the steady problem becomes transient or back), and after a cold
+    // start. Backward Euler's dt on the first step and BDF2's 2/3 dt after it differ by
+    // 1.5: kept across that (a 2x rule), the first step's preconditioner took 4 FGMRES
+    // iterations per step for the rest of the run, a rebuilt one 2-3 (CML femto, 257^2).
     const double dt = tr ? tr->dt_s : 0.0;
     const bool same_dt = (dt == 0) == (s.structured_dt == 0) && s.structured_dt >= 0 &&
-                         (dt == 0 || (dt < 2 * s.structured_dt && s.structured_dt < 2 * dt));
+                         (dt == 0 || (dt < 1.25 * s.structured_dt && s.structured_dt < 1.25 * dt));
     if (cold || !same_dt) {
       s.work->preconditioner_stale = true;
       s.structured_dt = dt;

@@ -351,7 +351,7 @@ void Level::compact(FaceSet& all, Faces& out, bool x_faces) {
     st.strip_begin.push_back(static_cast<std::uint32_t>(st.strip_w.size()));
   }
   st.step_faces = out.step_face.size();
-  for (auto* v : {&out.h_m, &out.H, &out.D, &out.Q, &out.dQ}) v->assign(nf, 0.0);
+  for (auto* v : {&out.h_m, &out.H}) v->assign(nf, 0.0);
   for (auto* v : {&st.seg_h_m, &st.seg_H, &st.seg_D, &st.seg_Q, &st.seg_dQ}) v->assign(st.segments(), 0.0);
   for (auto* v : {&out.step_flux, &out.step_dfa, &out.step_dfb}) v->assign(st.step_faces, 0.0);
 }
@@ -359,7 +359,7 @@ void Level::compact(FaceSet& all, Faces& out, bool x_faces) {
 void Level::set_team(Team* team) {
   team_ = team;
   const std::size_t parts = team ? std::size_t(team->parts()) : 1;
-  row_buf_.assign(parts * 9 * nx(), 0.0);
+  row_buf_.assign(parts * kRowBufRows * nx(), 0.0);
   if (team) team->reserve_blocks(nodes());
 }
 
@@ -403,8 +403,10 @@ void Level::spacing_of(Faces& fs, const Attitude& a, std::span<const double> z, 
     }
     if (any) bad.store(true);
   });
-  // Stepped faces' segments (few): on this thread.
+  // Stepped faces' segments: on this thread (the smallest spacing kept in a local, not
+  // stored through the member at every segment).
   FaceSet& st = fs.steps;
+  double seg_min = min_seg_h_m_;
   for (std::size_t q = 0; q < st.step_faces; ++q) {
     const double za = z.empty() ? 0.0 : z[st.node_a[q]], zb = z.empty() ? 0.0 : z[st.node_b[q]];
     for (std::uint32_t r = st.strip_begin[q]; r < st.strip_begin[q + 1]; ++r)
@@ -414,11 +416,12 @@ void Level::spacing_of(Faces& fs, const Attitude& a, std::span<const double> z, 
           if (floor_m > 0 && std::isfinite(h)) h = floor_m;
           else throw_contact(st.seg_x_m[k], st.seg_y_m[k], h);
         }
-        min_seg_h_m_ = std::min(min_seg_h_m_, h);
+        seg_min = std::min(seg_min, h);
         st.seg_h_m[k] = h;
         st.seg_H[k] = h * inv_h;
       }
   }
+  min_seg_h_m_ = seg_min;
   if (bad.load()) {
     // Raise to the floor, or say where the film closed (first such face).
     for (std::size_t f = 0; f < nf; ++f) {
@@ -591,33 +594,39 @@ void patch_steps(const Faces& fs, std::size_t f0, std::size_t n, double* flux, d
 // Node rows [j0, j1) (1 <= j < ny - 1): their residuals and Jacobian rows, from the
 // x faces of the row and the y faces below and above it. `buf` holds 9 nx doubles.
 template <bool kJacobian>
-void Level::rows(const double* P, double* R, Stencil5* J, std::size_t j0, std::size_t j1, double* buf) const {
+void Level::rows(const double* P, double* R, Stencil5* J, std::size_t j0, std::size_t j1, double* buf,
+                 const SlipModel& slip) const {
   const std::size_t nx_ = nx(), ny_ = ny(), n1 = nx_ - 2;
   double* xf = buf;                 // x faces of the row: flux, dfa, dfb (nx - 1 each)
   double* xa = buf + nx_;
   double* xb = buf + 2 * nx_;
   double* yf[2] = {buf + 3 * nx_, buf + 6 * nx_};  // y faces below / above: flux, dfa, dfb (nx - 2 each)
+  double* D = buf + 9 * nx_;  // one row of faces: D, Qbar, dQbar/dD
+  double* Q = buf + 10 * nx_;
+  double* dQ = buf + 11 * nx_;
+  const double D0 = scales_.D0;
+  // The faces [f0, f0 + n) between nodes pa[i] and pb[i]: D and the slip model's flow
+  // factor row by row, so that they stay in cache for the fluxes (one call per row:
+  // plugins vectorise over the span), then the fluxes.
+  auto face_fluxes = [&](const Faces& fs, std::size_t f0, std::size_t n, const double* pa, const double* pb,
+                         double* out) {
+    const double* H = fs.H.data() + f0;
+    for (std::size_t i = 0; i < n; ++i) D[i] = D0 * 0.5 * (pa[i] + pb[i]) * H[i];
+    slip.flow_factor(std::span<const double>(D, n), std::span<const double>(fs.h_m.data() + f0, n),
+                     std::span<double>(Q, n), kJacobian ? std::span<double>(dQ, n) : std::span<double>());
+    face_row<kJacobian>(n, pa, pb, H, Q, dQ, D, fs.lambda.data() + f0, fs.inv_dist.data() + f0, out, out + nx_,
+                        out + 2 * nx_);
+    patch_steps<kJacobian>(fs, f0, n, out, out + nx_, out + 2 * nx_);
+  };
   auto y_row = [&](std::size_t jf, double* out) {
-    const Faces& fs = fy_;
-    const std::size_t f0 = jf * n1;
-    face_row<kJacobian>(n1, P + jf * nx_ + 1, P + (jf + 1) * nx_ + 1, fs.H.data() + f0, fs.Q.data() + f0,
-                        fs.dQ.data() + f0, fs.D.data() + f0, fs.lambda.data() + f0, fs.inv_dist.data() + f0, out,
-                        out + nx_, out + 2 * nx_);
-    patch_steps<kJacobian>(fs, f0, n1, out, out + nx_, out + 2 * nx_);
+    face_fluxes(fy_, jf * n1, n1, P + jf * nx_ + 1, P + (jf + 1) * nx_ + 1, out);
   };
   int below = 0;
   y_row(j0 - 1, yf[below]);
   const double m0 = mass_per_area_;
   for (std::size_t j = j0; j < j1; ++j) {
     // x faces of node row j: face i joins nodes i and i + 1.
-    {
-      const Faces& fs = fx_;
-      const std::size_t f0 = (j - 1) * (nx_ - 1);
-      face_row<kJacobian>(nx_ - 1, P + j * nx_, P + j * nx_ + 1, fs.H.data() + f0, fs.Q.data() + f0,
-                          fs.dQ.data() + f0, fs.D.data() + f0, fs.lambda.data() + f0, fs.inv_dist.data() + f0, xf,
-                          xa, xb);
-      patch_steps<kJacobian>(fs, f0, nx_ - 1, xf, xa, xb);
-    }
+    face_fluxes(fx_, (j - 1) * (nx_ - 1), nx_ - 1, P + j * nx_, P + j * nx_ + 1, xf);
     const int above = 1 - below;
     y_row(j, yf[above]);
     const double* lx = fx_.len.data() + (j - 1) * (nx_ - 1);
@@ -661,27 +670,9 @@ void Level::evaluate(std::span<const double> P, std::span<double> R, Stencil5* J
   const double D0 = scales_.D0;
   const double* p = P.data();
   const std::size_t nx_ = nx();
-  // D per face (and per segment of the stepped faces), then the slip model on the
-  // whole field: one call per part of each family, so plugins vectorise over spans.
+  // The stepped faces first, per segment (their fluxes replace the per-face ones in
+  // rows(), which evaluates the slip model on the other faces row by row).
   for (Faces* fs : {&fx_, &fy_}) {
-    const bool x_faces = fs == &fx_;
-    const std::size_t per_row = fs->per_row;
-    const std::size_t db = x_faces ? 1 : nx_;
-    parallel(team_, fs->faces(), [&](std::size_t f0, std::size_t f1) {
-      for (std::size_t f = f0; f < f1;) {
-        const std::size_t r = f / per_row, c = f % per_row, e = std::min(f1, f - c + per_row);
-        const std::size_t na0 = x_faces ? (r + 1) * nx_ + c : r * nx_ + c + 1;
-        const double* pa = p + na0 - f;
-        double* Dd = fs->D.data();
-        const double* H = fs->H.data();
-        for (std::size_t g = f; g < e; ++g) Dd[g] = D0 * 0.5 * (pa[g] + pa[g + db]) * H[g];
-        f = e;
-      }
-      const std::size_t n = f1 - f0;
-      slip.flow_factor(std::span<const double>(fs->D.data() + f0, n), std::span<const double>(fs->h_m.data() + f0, n),
-                       std::span<double>(fs->Q.data() + f0, n),
-                       J ? std::span<double>(fs->dQ.data() + f0, n) : std::span<double>());
-    });
     FaceSet& st = fs->steps;
     if (st.step_faces == 0) continue;
     for (std::size_t q = 0; q < st.step_faces; ++q) {
@@ -700,11 +691,11 @@ void Level::evaluate(std::span<const double> P, std::span<double> R, Stencil5* J
   auto body = [&](int t) {
     const auto [b, e] = Team::part(rows_, t, int(parts));
     if (b == e) return;
-    double* buf = row_buf_.data() + std::size_t(t) * 9 * nx_;
+    double* buf = row_buf_.data() + std::size_t(t) * kRowBufRows * nx_;
     if (J)
-      this->rows<true>(p, R.data(), J, b + 1, e + 1, buf);
+      this->rows<true>(p, R.data(), J, b + 1, e + 1, buf, slip);
     else
-      this->rows<false>(p, R.data(), J, b + 1, e + 1, buf);
+      this->rows<false>(p, R.data(), J, b + 1, e + 1, buf, slip);
   };
   if (parts > 1)
     team_->run(body);

@@ -88,7 +88,7 @@ struct Faces {
   std::size_t rows = 0, per_row = 0;
   BigVector<double> len, inv_dist, lambda;  // face length, 1 / node distance (in L), Lambda
   BigVector<double> x_m, y_m, d_m, s;       // the segment's centre, depth, position from a
-  BigVector<double> h_m, H, D, Q, dQ;       // per attitude and per iteration
+  BigVector<double> h_m, H;                 // per attitude
   BigVector<std::uint32_t> step_face;       // faces with more than one segment, ascending
   FaceSet steps;                            // their strips and segments (one entry per stepped face)
   BigVector<double> step_flux, step_dfa, step_dfb;  // their flux and its derivatives (per unit length)
@@ -156,7 +156,8 @@ class Level {
   template <bool kJacobian>
   void step_fluxes(Faces& fs, const double* P, std::size_t begin, std::size_t end) const;
   template <bool kJacobian>
-  void rows(const double* P, double* R, Stencil5* J, std::size_t j0, std::size_t j1, double* buf) const;
+  void rows(const double* P, double* R, Stencil5* J, std::size_t j0, std::size_t j1, double* buf,
+            const SlipModel& slip) const;
 
   Scales scales_;
   double length_m_ = 0;
@@ -169,7 +170,8 @@ class Level {
   BigVector<double> cv_d_m_, cv_xc_m_, cv_yc_m_;  // control-volume mean depth and centroid
   Faces fx_, fy_;
   Team* team_ = nullptr;
-  BigVector<double> row_buf_;  // per member: face values of three rows
+  BigVector<double> row_buf_;  // per member: face values of three rows and one row's slip
+  static constexpr std::size_t kRowBufRows = 12;  // rows of nx doubles in each member's row_buf_
 
   BigVector<double> node_h_m_, cv_h_m_, cv_H_;
   double min_seg_h_m_ = 0;

@@ -189,11 +189,15 @@ class NewtonRun {
     // Inexact Newton: the linear tolerance follows the nonlinear convergence
     // (Eisenstat-Walker, choice 2; at the first step, eta = r, the forcing that keeps
     // Newton quadratic, so that a warm start close to the solution converges in one
-    // step; first_forcing r when asked), but never tighter than the target needs: a
-    // linear residual of tolerance / 2 in the 2-norm bounds the next scaled residual
-    // (an infinity norm) by tolerance / 2 plus the quadratic Newton remainder.
-    double eta = it > 0 ? std::min(o_.max_forcing, 0.9 * (r / prev_) * (r / prev_))
-                        : std::min(o_.max_forcing, o_.first_forcing * r);
+    // step), but never tighter than the target needs: a linear residual of tolerance / 2
+    // in the 2-norm bounds the next scaled residual (an infinity norm) by tolerance / 2
+    // plus the quadratic Newton remainder. With first_forcing < 1 the first step's
+    // linear solve goes as far as a step that lands within the tolerance needs: the
+    // linear part of the next residual is ~eta r (measured on the time steps), so
+    // tolerance / (2 r), kept between first_forcing r and r.
+    const double first =
+        o_.first_forcing < 1 ? std::clamp(0.5 * o_.tolerance / r, o_.first_forcing * r, r) : o_.first_forcing * r;
+    double eta = it > 0 ? std::min(o_.max_forcing, 0.9 * (r / prev_) * (r / prev_)) : std::min(o_.max_forcing, first);
     const double floor = std::min(o_.max_forcing, 0.5 * o_.tolerance / std::sqrt(rhs2));
     at_floor = eta <= floor;
     eta = std::max(std::max(eta, floor), 1e-12);

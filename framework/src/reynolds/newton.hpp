@@ -17,8 +17,10 @@ struct NewtonOptions {
   bool verbose = false;
   double max_forcing = 0.1;  // loosest relative tolerance of an iterative linear solve
   // The first step's linear tolerance relative to its residual r (Eisenstat-Walker:
-  // 1). A time step's warm start is within one Newton step's quadratic remainder of
-  // the film tolerance, and at 1 the linear error adds as much again (newton.cpp).
+  // 1). Below 1, the loosest tolerance between first_forcing r and r with which the
+  // step may still land within `tolerance` (newton.cpp): a time step's warm start is
+  // within one Newton step's quadratic remainder of the film tolerance, and at r the
+  // linear error would add as much again when r is not small.
   double first_forcing = 1.0;
   // Keep the linear solver's preconditioner from one Newton step (and one run) to the
   // next while it converges well; false rebuilds it at every step.

@@ -9,22 +9,13 @@
 
 namespace hdisim::reynolds {
 
-OutputWork::OutputWork(const Grid& grid, const DiskMotion& disk) {
-  const std::size_t n = grid.size();
-  u_m_s.resize(n);
-  v_m_s.resize(n);
-  disk_velocity_field(disk, grid, u_m_s, v_m_s);
-  for (auto* v : {&D, &couette, &poiseuille}) v->assign(n, 0.0);
-}
-
 namespace {
 
+using Weights = DerivativeWeights;
+
 // dp/dc at node k of a line with spacing c: second-order central difference on the
-// non-uniform grid, one-sided at the ends, as weights of (p[k-1], p[k], p[k+1]).
-struct Weights {
-  double m, o, p;
-};
-inline Weights derivative_weights(const std::vector<double>& c, std::size_t k) {
+// non-uniform grid, one-sided at the ends.
+Weights derivative_weights(const std::vector<double>& c, std::size_t k) {
   const std::size_t n = c.size();
   if (k == 0) {
     const double d = 1.0 / (c[1] - c[0]);
@@ -38,9 +29,12 @@ inline Weights derivative_weights(const std::vector<double>& c, std::size_t k) {
   return {-b * b * den, (b * b - a * a) * den, a * a * den};
 }
 
-inline double derivative(const std::vector<double>& c, std::size_t k, double pm, double p0, double pp) {
-  const Weights w = derivative_weights(c, k);
-  return w.m * pm + w.o * p0 + w.p * pp;
+inline double derivative(const Weights& w, double pm, double p0, double pp) { return w.m * pm + w.o * p0 + w.p * pp; }
+
+std::vector<Weights> line_weights(const std::vector<double>& c) {
+  std::vector<Weights> w(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) w[k] = derivative_weights(c, k);
+  return w;
 }
 
 // The slip model's shear factors per node for the pressure P (in w.couette, w.poiseuille):
@@ -61,14 +55,23 @@ struct Stress {
 inline Stress stress_at(const Grid& grid, const Level& lv, const OutputWork& w, const double* p, double mu,
                         double floor_m, std::size_t i, std::size_t j) {
   const std::size_t nx = grid.nx(), ny = grid.ny(), k = grid.index(i, j);
-  const double dpdx = derivative(grid.x_m, i, i > 0 ? p[k - 1] : 0.0, p[k], i + 1 < nx ? p[k + 1] : 0.0);
-  const double dpdy = derivative(grid.y_m, j, j > 0 ? p[k - nx] : 0.0, p[k], j + 1 < ny ? p[k + nx] : 0.0);
+  const double dpdx = derivative(w.dx[i], i > 0 ? p[k - 1] : 0.0, p[k], i + 1 < nx ? p[k + 1] : 0.0);
+  const double dpdy = derivative(w.dy[j], j > 0 ? p[k - nx] : 0.0, p[k], j + 1 < ny ? p[k + nx] : 0.0);
   const double hk = std::max(lv.node_h_m()[k], floor_m);
   return {-w.poiseuille[k] * 0.5 * hk * dpdx + w.couette[k] * mu * w.u_m_s[k] / hk,
           -w.poiseuille[k] * 0.5 * hk * dpdy + w.couette[k] * mu * w.v_m_s[k] / hk};
 }
 
 }  // namespace
+
+OutputWork::OutputWork(const Grid& grid, const DiskMotion& disk)
+    : dx(line_weights(grid.x_m)), dy(line_weights(grid.y_m)) {
+  const std::size_t n = grid.size();
+  u_m_s.resize(n);
+  v_m_s.resize(n);
+  disk_velocity_field(disk, grid, u_m_s, v_m_s);
+  for (auto* v : {&D, &couette, &poiseuille}) v->assign(n, 0.0);
+}
 
 void fill_outputs(const Level& lv, const Grid& grid, const AirProperties& air, const SlipModel& slip,
                   std::span<const double> P, double spacing_floor_m, const ShearOptions& shear,
@@ -188,7 +191,7 @@ void shear_gradient(const Level& lv, const Grid& grid, const AirProperties& air,
       const double hk = std::max(h[k], floor_m);
       // tau_x = -F_p (h/2) dp/dx + F_c mu u / h: the pressure-gradient part through the
       // difference weights, the factors' part at the node itself.
-      const Weights wx = derivative_weights(grid.x_m, i), wy = derivative_weights(grid.y_m, j);
+      const Weights wx = w.dx[i], wy = w.dy[j];
       const double cx = -w.poiseuille[k] * 0.5 * hk * A * pa, cy = cx;
       auto spread = [&](double c, const Weights& wt, std::size_t stride, bool lo, bool hi, double fx, double fy,
                         double fz) {
@@ -205,10 +208,8 @@ void shear_gradient(const Level& lv, const Grid& grid, const AirProperties& air,
       spread(cx, wx, 1, i > 0, i + 1 < nx, 1.0, 0.0, -y);
       spread(cy, wy, nx, j > 0, j + 1 < ny, 0.0, 1.0, x);
       if (!ambient) {
-        const double dpdx = derivative(grid.x_m, i, i > 0 ? w.p_Pa[k - 1] : 0.0, w.p_Pa[k],
-                                       i + 1 < nx ? w.p_Pa[k + 1] : 0.0);
-        const double dpdy = derivative(grid.y_m, j, j > 0 ? w.p_Pa[k - nx] : 0.0, w.p_Pa[k],
-                                       j + 1 < ny ? w.p_Pa[k + nx] : 0.0);
+        const double dpdx = derivative(wx, i > 0 ? w.p_Pa[k - 1] : 0.0, w.p_Pa[k], i + 1 < nx ? w.p_Pa[k + 1] : 0.0);
+        const double dpdy = derivative(wy, j > 0 ? w.p_Pa[k - nx] : 0.0, w.p_Pa[k], j + 1 < ny ? w.p_Pa[k + nx] : 0.0);
         const double dtx = -dpoiseuille[k] * 0.5 * hk * dpdx + dcouette[k] * mu * w.u_m_s[k] / hk;
         const double dty = -dpoiseuille[k] * 0.5 * hk * dpdy + dcouette[k] * mu * w.v_m_s[k] / hk;
         g[0][k] += dtx * A;

@@ -11,9 +11,15 @@
 
 namespace hdisim::reynolds {
 
+// dp/dc at node k of a grid line as weights of (p[k-1], p[k], p[k+1]).
+struct DerivativeWeights {
+  double m, o, p;
+};
+
 struct OutputWork {
   OutputWork(const Grid& grid, const DiskMotion& disk);
   BigVector<double> u_m_s, v_m_s;  // disk velocity per node
+  std::vector<DerivativeWeights> dx, dy;  // per grid column i and row j (built once)
   BigVector<double> D, couette, poiseuille;
   BigVector<double> p_Pa;  // scratch of shear_loads
 };

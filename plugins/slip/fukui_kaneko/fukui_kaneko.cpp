@@ -52,7 +52,7 @@ class FukuiKanekoSlip final : public hdisim::SlipModel {
     hdisim::ParamList p;
     p.string("table", "exact",
              "Source of the Poiseuille flow rate Q_p(D): 'exact' interpolates a table of the "
-             "exact linearized-Boltzmann solution (relative error < 3e-9); 'fit1990' uses the "
+             "exact linearized-Boltzmann solution (relative error < 1e-10); 'fit1990' uses the "
              "1990 three-range polynomial fits (within 0.83% of exact for D >= 0.01, jumping "
              "0.26% at D = 0.15 and 0.14% at D = 5; below D = 0.01 the exact table, scaled to "
              "meet them)")
