@@ -671,20 +671,27 @@ void Level::evaluate(std::span<const double> P, std::span<double> R, Stencil5* J
   const double* p = P.data();
   const std::size_t nx_ = nx();
   // The stepped faces first, per segment (their fluxes replace the per-face ones in
-  // rows(), which evaluates the slip model on the other faces row by row).
+  // rows(), which evaluates the slip model on the other faces row by row), split over
+  // the team by faces: a run of faces owns a contiguous run of segments (the CML femto
+  // at 257^2 has 10,000 such faces with 84,000 segments, ~10 % of a time step).
   for (Faces* fs : {&fx_, &fy_}) {
     FaceSet& st = fs->steps;
     if (st.step_faces == 0) continue;
-    for (std::size_t q = 0; q < st.step_faces; ++q) {
-      const double Pf = 0.5 * (p[st.node_a[q]] + p[st.node_b[q]]);
-      for (std::uint32_t s = st.strip_begin[q]; s < st.strip_begin[q + 1]; ++s)
-        for (std::uint32_t k = st.seg_begin[s]; k < st.seg_begin[s + 1]; ++k) st.seg_D[k] = D0 * Pf * st.seg_H[k];
-    }
-    slip.flow_factor(st.seg_D, st.seg_h_m, st.seg_Q, J ? std::span<double>(st.seg_dQ) : std::span<double>());
-    if (J)
-      step_fluxes<true>(*fs, p, 0, st.step_faces);
-    else
-      step_fluxes<false>(*fs, p, 0, st.step_faces);
+    parallel(team_, st.step_faces, [&](std::size_t q0, std::size_t q1) {
+      for (std::size_t q = q0; q < q1; ++q) {
+        const double Pf = 0.5 * (p[st.node_a[q]] + p[st.node_b[q]]);
+        for (std::uint32_t s = st.strip_begin[q]; s < st.strip_begin[q + 1]; ++s)
+          for (std::uint32_t k = st.seg_begin[s]; k < st.seg_begin[s + 1]; ++k) st.seg_D[k] = D0 * Pf * st.seg_H[k];
+      }
+      const std::size_t k0 = st.seg_begin[st.strip_begin[q0]], n = st.seg_begin[st.strip_begin[q1]] - k0;
+      slip.flow_factor(std::span<const double>(st.seg_D.data() + k0, n), std::span<const double>(st.seg_h_m.data() + k0, n),
+                       std::span<double>(st.seg_Q.data() + k0, n),
+                       J ? std::span<double>(st.seg_dQ.data() + k0, n) : std::span<double>());
+      if (J)
+        step_fluxes<true>(*fs, p, q0, q1);
+      else
+        step_fluxes<false>(*fs, p, q0, q1);
+    });
   }
   const std::size_t rows_ = ny() - 2;
   const std::size_t parts = team_ ? std::size_t(team_->parts()) : 1;

@@ -30,6 +30,22 @@ namespace {
 
 using namespace multigrid_detail;
 
+// a . b over [k0, k1) in four interleaved partial sums: one chain of dependent adds
+// runs at one element per add latency (perf: the Gram-Schmidt products were a tenth of
+// a time step). Blocks start at fixed indices, so the bits do not depend on the team.
+inline double dot_range(const double* a, const double* b, std::size_t k0, std::size_t k1) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  std::size_t k = k0;
+  for (; k + 4 <= k1; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < k1; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
 // The Krylov vector work, on the team when there is one. Sums are over fixed blocks
 // added in order, so they do not depend on the team size.
 class Kernels {
@@ -55,11 +71,7 @@ class Kernels {
     return s;
   }
   double dot(const double* a, const double* b, std::size_t n) const {
-    return sum(n, [&](std::size_t k0, std::size_t k1) {
-      double s = 0;
-      for (std::size_t k = k0; k < k1; ++k) s += a[k] * b[k];
-      return s;
-    });
+    return sum(n, [&](std::size_t k0, std::size_t k1) { return dot_range(a, b, k0, k1); });
   }
   void reserve(std::size_t n, std::size_t vectors) {
     const std::size_t nb = (n + Team::kBlock - 1) / Team::kBlock + 1;
@@ -425,9 +437,7 @@ class MultigridSolver final : public LinearSolver {
         const std::size_t k0 = q * Team::kBlock, k1 = std::min(n, k0 + Team::kBlock);
         for (std::size_t i = 0; i < cnt; ++i) {
           const double* v = V + i * n;
-          double s = 0;
-          for (std::size_t k = k0; k < k1; ++k) s += w[k] * v[k];
-          part[q * cnt + i] = s;
+          part[q * cnt + i] = dot_range(w, v, k0, k1);
         }
       }
     });
@@ -442,9 +452,7 @@ class MultigridSolver final : public LinearSolver {
         const double hi = h[i];
         for (std::size_t k = k0; k < k1; ++k) w[k] -= hi * v[k];
       }
-      double s = 0;
-      for (std::size_t k = k0; k < k1; ++k) s += w[k] * w[k];
-      return s;
+      return dot_range(w, w, k0, k1);
     });
   }
 
@@ -578,9 +586,7 @@ class MultigridSolver final : public LinearSolver {
     // first, then sum by blocks.
     kern_.each(A.n2, [&](std::size_t j0, std::size_t j1) { A.apply_rows(z, w, sc, j0, j1); });
     return kern_.sum(n, [&](std::size_t k0, std::size_t k1) {
-      double s = 0;
-      for (std::size_t k = k0; k < k1; ++k) s += w[k] * w[k];
-      return s;
+      return dot_range(w, w, k0, k1);
     });
   }
 
