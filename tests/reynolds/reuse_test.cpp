@@ -120,5 +120,65 @@ TEST(ReynoldsReuse, NearbyWarmStartTakesOneNewtonStep) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(S1[i][0] / S2[i][0], 1.0, 1e-5) << "row " << i;
 }
 
+// The squeeze term sigma A H / dt sits on the diagonal: a hierarchy built for one
+// time step serves steps within a quarter of it, and a step that changes by more
+// (BDF2's 2/3 dt after a backward-Euler first step; a refined or cut step) builds a
+// new one. Kept across the 1.5x change, the first step's hierarchy took 4 FGMRES
+// iterations per step for a whole run where a rebuilt one takes 2-3
+// (BM_StepperCmlFemto/257, docs/performance.md).
+TEST(ReynoldsReuse, ASqueezeStepAQuarterAwayBuildsANewHierarchy) {
+  const FemtoLike abs;
+  const FukuiKanekoFit slip;
+  BearingSolver s(femto_grid(129), abs, standard_air(), cml_femto_disk(), slip);
+  BearingSolution sol = s.solve({9e-9, 45e-6, 0});
+  const double dts[] = {1e-7, 1e-7, 1e-7 * 2 / 3, 0.62e-7, 0.62e-7 * 1.2};
+  std::vector<int> built;
+  for (int n = 0; n < 5; ++n) {
+    const Attitude a{9e-9 + 0.01e-9 * (n + 1), 45e-6, 0};
+    const std::vector<double> p = sol.pressure_Pa, ph = sol.ph_Pa_m;
+    const Transient tr{dts[n], ph, 3e-6};
+    s.solve_into(sol, a, p, {}, &tr);
+    ASSERT_TRUE(sol.converged) << "step " << n;
+    built.push_back(sol.linear_setups);
+    std::printf("dt %.3g s: %d Newton, %d FGMRES, %d built\n", dts[n], sol.iterations, sol.linear_iterations,
+                sol.linear_setups);
+  }
+  EXPECT_GE(built[0], 1);  // steady -> transient
+  EXPECT_EQ(built[1], 0);  // the same dt
+  EXPECT_GE(built[2], 1);  // 2/3 of it
+  EXPECT_EQ(built[3], 0);  // 7 % less
+  EXPECT_EQ(built[4], 0);  // 20 % more
+}
+
+// A time step's film from a nearby start (the residual ~1e-3 against a film tolerance
+// of 3e-6) takes one Newton step, its linear solve only as tight as landing within the
+// tolerance needs (tolerance / (2 r), between 0.1 r and r; newton.cpp): measured 12
+// FGMRES iterations in 12 steps here, 23 with the linear solve to 0.1 r.
+TEST(ReynoldsReuse, ATimeStepsFilmTakesOneNewtonStepWithALooseLinearSolve) {
+  const FemtoLike abs;
+  const FukuiKanekoFit slip;
+  BearingSolver s(femto_grid(129), abs, standard_air(), cml_femto_disk(), slip);
+  BearingSolution sol = s.solve({9e-9, 45e-6, 0});
+  int newton = 0, fgmres = 0;
+  double r0_max = 0;
+  const int steps = 12;
+  for (int n = 1; n <= steps + 2; ++n) {
+    const double w = 2 * M_PI * 1e5 * 2.5e-8 * n;  // 100 kHz, 0.1 nm, 25 ns steps
+    const Attitude a{9e-9 + 0.1e-9 * std::sin(w), 45e-6, 0};
+    const std::vector<double> p = sol.pressure_Pa, ph = sol.ph_Pa_m;
+    const Transient tr{2.5e-8, ph, 3e-6};
+    s.solve_into(sol, a, p, {}, &tr);
+    ASSERT_TRUE(sol.converged);
+    if (n <= 2) continue;  // the first steps build the hierarchy
+    newton += sol.iterations;
+    fgmres += sol.linear_iterations;
+    r0_max = std::max(r0_max, sol.residual_history.front());
+  }
+  std::printf("%d steps: %d Newton, %d FGMRES, start residual up to %.2e\n", steps, newton, fgmres, r0_max);
+  EXPECT_LT(r0_max, 3e-3);  // the regime the rule is for
+  EXPECT_EQ(newton, steps);
+  EXPECT_LE(fgmres, 3 * steps / 2);
+}
+
 }  // namespace
 }  // namespace hdisim
