@@ -14,6 +14,3 @@ set_target_properties(hdisim_slip_common PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   POSITION_INDEPENDENT_CODE ON)
-# The table's field loop selects between precomputed values; without trapping math
-# GCC may execute both arms and vectorises its log and exp passes.
-set_source_files_properties(src/fk_table.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

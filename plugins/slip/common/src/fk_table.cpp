@@ -45,9 +45,8 @@ FkTable::FkTable() {
   }
 }
 
-// An AVX2 clone is picked at load time where the processor has it (4 lanes instead of
-// SSE2's 2). Element by element and without FMA, so both clones give eval's bits.
-__attribute__((target_clones("avx2", "default")))
+// Element by element, eval's arithmetic: the same bits. (Not vectorised: the cells are
+// a gather; without the log and exp that it had, the loop is 3x faster anyway.)
 void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std::span<double> dqbar_dD) const noexcept {
   const std::size_t n = D.size();
   const double* d = D.data();

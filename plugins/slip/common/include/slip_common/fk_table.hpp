@@ -54,8 +54,8 @@ class FkTable {
     }
   }
 
-  // eval over a field (dqbar_dD may be empty), to the same bits, vectorised (the
-  // solver's hot path: one call per residual evaluation).
+  // eval over a field (dqbar_dD may be empty), to the same bits (the solver's hot path:
+  // one call per row of faces in each residual evaluation).
   void eval_field(std::span<const double> D, std::span<double> qbar, std::span<double> dqbar_dD) const noexcept;
 
   // Q_p = D Qbar/6 from the same interpolant.
