@@ -592,7 +592,7 @@ void patch_steps(const Faces& fs, std::size_t f0, std::size_t n, double* flux, d
 }  // namespace
 
 // Node rows [j0, j1) (1 <= j < ny - 1): their residuals and Jacobian rows, from the
-// x faces of the row and the y faces below and above it. `buf` holds 9 nx doubles.
+// x faces of the row and the y faces below and above it. `buf` holds kRowBufRows nx doubles.
 template <bool kJacobian>
 void Level::rows(const double* P, double* R, Stencil5* J, std::size_t j0, std::size_t j1, double* buf,
                  const SlipModel& slip) const {

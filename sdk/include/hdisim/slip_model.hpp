@@ -24,9 +24,11 @@ class SlipModel {
   // the local inverse Knudsen numbers D = (sqrt(pi)/2) p h / (p_a lambda_a) > 0 and
   // local spacings h_m (m; models that switch law by spacing, like the seed's
   // FK / Wu-Bogy hybrid, read it; others ignore it). All spans have the same
-  // length; `dQdD` may be empty when not needed. With [solver] threads > 1 the
-  // solver calls this concurrently from several threads on disjoint parts of its
-  // face arrays: an implementation must not modify shared state.
+  // length; `dQdD` may be empty when not needed. The solver calls it on one grid row
+  // of faces at a time (a few hundred values) and on runs of stepped-face segments,
+  // with [solver] threads > 1 concurrently from several threads on disjoint parts:
+  // an implementation must not modify shared state, and each output should depend on
+  // its own inputs alone, so that results do not depend on how the field is split.
   virtual void flow_factor(std::span<const double> D, std::span<const double> h_m,
                            std::span<double> Qbar, std::span<double> dQdD) const = 0;
 
