@@ -19,30 +19,17 @@ namespace hdisim {
 namespace {
 
 std::string mtp_config(int n) {
-  return std::string(R"(
-[slider]
-abs = ")") + HDISIM_SOURCE_DIR + R"(/configs/abs/femto_mtp_100um.toml"
-[grid]
-nx = )" + std::to_string(n) + "\nny = " + std::to_string(n) + R"(
-refine_x_m = [0.72e-3, 0.85e-3]
+  return test::femto_mtp_config(n, R"(refine_x_m = [0.72e-3, 0.85e-3]
 refine_x_factor = [3.0]
 align_features = false   # the grid these bounds were measured on (they are about the stepper, not the grid)
-[attitude]
-fh_m = 15e-9
-pitch_rad = 1.8e-4
-roll_rad = 0.0
-[slip]
-model = "fk_wu_bogy"
-[suspension]
-model = "linear"
-preload_N = 0.0147
-stiffness_z_N_m = 18.0
-stiffness_x_N_m = 1316.0
+)",
+                                R"(stiffness_x_N_m = 1316.0
 stiffness_y_N_m = 1316.0
 damping_x_N_s_m = 1e-4
 damping_y_N_s_m = 1e-4
 yaw_stiffness_N_m_rad = 5e-4
-[disk]
+)",
+                                R"([disk]
 rpm = 10000.0
 radius_m = 0.0229
 [dynamics]
@@ -51,7 +38,7 @@ integrator = "newmark"
 film_scheme = "backward_euler"   # its damping too: the discrete film of this grid grows a mode otherwise
 newmark_gamma = 0.6
 newmark_beta = 0.3025
-)";
+)");
 }
 
 TEST(DynamicsAtRest, TheSteadyAttitudeDoesNotDrift) {

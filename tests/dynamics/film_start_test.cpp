@@ -15,28 +15,12 @@ namespace hdisim {
 namespace {
 
 std::string mtp_config() {
-  return std::string(R"(
-[slider]
-abs = ")") + HDISIM_SOURCE_DIR + R"(/configs/abs/femto_mtp_100um.toml"
-[grid]
-nx = 65
-ny = 65
-[attitude]
-fh_m = 15e-9
-pitch_rad = 1.8e-4
-roll_rad = 0.0
-[slip]
-model = "fk_wu_bogy"
-[suspension]
-model = "linear"
-preload_N = 0.0147
-stiffness_z_N_m = 18.0
-[disk]
+  return test::femto_mtp_config(65, "", "", R"([disk]
 rpm = 10000.0
 radius_m = 0.0229
 [dynamics]
 dt_s = 2.5e-8
-)";
+)");
 }
 
 // A first trial 0.2 nm below the steady attitude, closing at 8 m/s, then a chord

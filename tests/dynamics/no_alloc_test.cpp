@@ -19,31 +19,14 @@ namespace {
 // The femto slider flying at 15 nm with the influence-coefficient contact model, whose
 // warm-start state (the stepper backs it up every step) is not empty.
 std::string config() {
-  return std::string(R"(
-[slider]
-abs = ")") + HDISIM_SOURCE_DIR + R"(/configs/abs/femto_mtp_100um.toml"
-[grid]
-nx = 25
-ny = 25
-align_features = false
-[attitude]
-fh_m = 15e-9
-pitch_rad = 1.8e-4
-roll_rad = 0.0
-[slip]
-model = "fk_wu_bogy"
-[suspension]
-model = "linear"
-preload_N = 0.0147
-stiffness_z_N_m = 18.0
-[contact]
+  return test::femto_mtp_config(25, "align_features = false\n", "", R"([contact]
 model = "influence_coefficient"
 [contact.influence_coefficient]
 fft_planning = "estimate"
 [dynamics]
 dt_s = 1e-7
 start = "attitude"
-)";
+)");
 }
 
 // The system shall make no heap allocation in a time step once the buffers exist.

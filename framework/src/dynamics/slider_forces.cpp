@@ -142,6 +142,10 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
       tr = Transient{dt * (1 + w) / (1 + 2 * w), bdf_ph_, o_.film_tolerance};
     }
     trial_dt_s_ = dt;
+    // Both starts below divide a p h by the spacing at this attitude, floored as the film
+    // sees it (a positive floor of 1 pm without one: a film solve at h <= 0 fails anyway).
+    const double f = std::max(c_.solver->options().spacing_floor_m, 1e-12);
+    if (warm_trial || have_previous_) rigid_spacing_field(c_, a, z, new_h_);
     if (warm_trial) {
       // The last trial's film with its p h kept and divided by the spacing at this
       // attitude, as the first trial does: the squeeze term dominates the film over a
@@ -149,8 +153,6 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
       // starts at a residual 100-1000 times smaller than from the last trial's p (a
       // fifth of them within the film tolerance already), and 14 % fewer Newton steps
       // (docs/performance.md, "Time steps").
-      const double f = std::max(c_.solver->options().spacing_floor_m, 1e-12);
-      rigid_spacing_field(c_, a, z, new_h_);
       const std::vector<double>& p = trial_.pressure_Pa;
       const std::vector<double>& h1 = trial_.spacing_m;
       start_p_.resize(p.size());
@@ -169,10 +171,6 @@ Vec6 SliderForces::evaluate(double t, double dt, const Vec6& q, const Vec6& v, F
       }
       const std::vector<double>& p = film_.pressure_Pa;
       const std::vector<double>& h0 = film_.spacing_m;
-      // The floored spacing, as the film sees it (a positive floor of 1 pm without one:
-      // a film solve at h <= 0 fails anyway).
-      const double f = std::max(c_.solver->options().spacing_floor_m, 1e-12);
-      rigid_spacing_field(c_, a, z, new_h_);
       start_p_.resize(p.size());
       for (std::size_t k = 0; k < p.size(); ++k) {
         double ph = c0 * p[k] * std::max(h0[k], f) + c1 * previous_p_[k] * std::max(previous_h_[k], f);

@@ -7,7 +7,7 @@
 namespace hdisim::slip {
 
 FkTable::FkTable() {
-  n_cells_ = (10 - kOctaveLo) * kCellsPerOctave;  // 2^-27 .. 2^10: 37 octaves
+  n_cells_ = int((std::bit_cast<std::uint64_t>(kDMax) >> kShift) - kFirstCell);  // kDMax's cell: one past the last
   const FkExact exact;
   const int n = n_cells_ + 1;
   std::vector<double> q(static_cast<std::size_t>(n)), m(static_cast<std::size_t>(n));
@@ -51,21 +51,15 @@ void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std:
   const std::size_t n = D.size();
   const double* d = D.data();
   double* q = qbar.data();
+  double* dq = dqbar_dD.data();
+  const bool want_d = !dqbar_dD.empty();
   std::size_t outside = 0;
-  if (!dqbar_dD.empty()) {
-    double* dq = dqbar_dD.data();
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool in = in_table(d[k]);
-      outside += !in;
-      interpolate(in ? d[k] : kDMin, q[k], dq[k]);  // outside: any cell, replaced below
-    }
-  } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool in = in_table(d[k]);
-      outside += !in;
-      double unused;
-      interpolate(in ? d[k] : kDMin, q[k], unused);
-    }
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool in = in_table(d[k]);
+    outside += !in;
+    double dd;
+    interpolate(in ? d[k] : kDMin, q[k], dd);  // outside: any cell, replaced below
+    if (want_d) dq[k] = dd;
   }
   if (outside == 0) return;
   for (std::size_t k = 0; k < n; ++k)
@@ -73,7 +67,7 @@ void FkTable::eval_field(std::span<const double> D, std::span<double> qbar, std:
       double qq, dd;
       eval(d[k], qq, dd);
       q[k] = qq;
-      if (!dqbar_dD.empty()) dqbar_dD[k] = dd;
+      if (want_d) dq[k] = dd;
     }
 }
 
